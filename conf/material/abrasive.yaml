@@ -1,0 +1,14 @@
+# Alumina abrasive: Mie-Grueneisen EOS (paper Table 2), elastic strength (sec. 2.2.3).
+description: alumina abrasive
+density: 3420.0            # kg/m^3 as printed (bulk alumina is ~3950)
+shear_modulus: 108.0e9     # Pa
+strength: elastic          # elastic | elastic_plastic (then set yield_stress, Pa)
+eos:
+  kind: gruneisen
+  C: 9003.0                # m/s
+  S1: -3.06
+  S2: 2.350
+  S3: -0.383
+  gamma0: 1.0
+  a: 0.0
+artificial_stress: 0.3     # Gray-Monaghan-Swift epsilon

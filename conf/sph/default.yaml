@@ -1,0 +1,15 @@
+# SPH numerics (schema: awjpipe.sph.numerics.Numerics; a wrong key is refused).
+defaults:
+  - schema
+  - _self_
+kernel: cubic_spline       # cubic_spline | wendland_c2 (at hdx 1.3 its gradient moment is 2.6 % low)
+hdx: 1.3                   # smoothing length h = hdx * particle spacing
+cfl: 0.3                   # dt <= cfl h / (c + |v|), c the material's own sound speed
+cfl_acceleration: 0.25     # dt <= cfl_acceleration sqrt(h / |a|)
+dt_floor: 1.0e-14          # s; a step below it stops the run
+av_alpha: 1.0              # Monaghan artificial viscosity
+av_beta: 2.0
+artificial_stress_exponent: 4   # integer n of f_ij^n (GMS 2001)
+neighbour_skin: 0.1        # fraction of the 2h support added to the search radius
+gradient_correction: true  # Randles-Libersky correction of the solids' velocity gradient
+threads: 0                 # 0 = all cores

@@ -1,0 +1,62 @@
+"""`awjpipe-run`: the Hydra entry point. `awjpipe-run scene=<name> [overrides]` runs
+one scene and writes metrics.json into the run directory; `-m` sweeps."""
+
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import OmegaConf
+
+from awjpipe import __version__
+from awjpipe.config.checks import ConfigError
+from awjpipe.config.store import register_schemas
+from awjpipe.io.atomic import write_json
+from awjpipe.materials.catalog import CONF_DIR
+from awjpipe.scenes import SCENES
+from awjpipe.sph.solver import SimulationError
+
+
+def run_scene(cfg: dict, outdir) -> dict:
+    """Run the scene a resolved config names; write and return its metrics.json."""
+    outdir = Path(outdir)
+    name = cfg["scene"]["name"]
+    if name not in SCENES:
+        raise ConfigError(f"scene.name: allowed {sorted(SCENES)}, got {name!r}")
+    t0 = time.perf_counter()
+    result = SCENES[name](cfg, outdir)
+    result.update(scene=name, code_version=__version__,
+                  wall_time_total_s=time.perf_counter() - t0,
+                  passed=all(m.get("passed", True) for m in result["metrics"].values()))
+    write_json(outdir / "metrics.json", result)
+    return result
+
+
+register_schemas()
+
+
+@hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")
+def _main(cfg):
+    outdir = Path(HydraConfig.get().runtime.output_dir)
+    try:
+        result = run_scene(OmegaConf.to_container(cfg, resolve=True), outdir)
+    except ConfigError as err:
+        if not (outdir / "metrics.json").exists():
+            shutil.rmtree(outdir, ignore_errors=True)
+        print(f"awjpipe-run: config error: {err}", file=sys.stderr)
+        sys.exit(2)
+    except SimulationError as err:
+        print(f"awjpipe-run: simulation stopped: {err} (last good state in {outdir})",
+              file=sys.stderr)
+        sys.exit(3)
+    verdict = "passed" if result["passed"] else "FAILED"
+    print(f"{result['scene']}: {verdict} -> {outdir / 'metrics.json'}")
+    for key, m in result["metrics"].items():
+        print(f"  {key}: measured {m.get('measured')} target {m.get('target', '-')}"
+              f" rel_error {m.get('rel_error', '-')} {'ok' if m.get('passed', True) else 'FAIL'}")
+
+
+def main():
+    _main()

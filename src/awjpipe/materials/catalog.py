@@ -1,0 +1,24 @@
+"""Load named materials from the repository's `conf/material/*.yaml`."""
+
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+from awjpipe.config.checks import ConfigError
+from awjpipe.materials.library import Material, material_from_config
+
+CONF_DIR = Path(__file__).resolve().parents[3] / "conf"
+
+
+def available_materials():
+    return sorted(p.stem for p in (CONF_DIR / "material").glob("*.yaml"))
+
+
+def load_material(name: str, overrides=None, key=None) -> Material:
+    """Material `name` from conf/material/, with a mapping of overrides merged on top."""
+    path = CONF_DIR / "material" / f"{name}.yaml"
+    if not path.is_file():
+        raise ConfigError(f"{key or 'material'}: unknown material {name!r}; "
+                          f"allowed: {available_materials()}")
+    cfg = OmegaConf.to_container(OmegaConf.merge(OmegaConf.load(path), overrides or {}))
+    return material_from_config(name, cfg)

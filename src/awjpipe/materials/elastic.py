@@ -1,0 +1,68 @@
+"""Hypo-elastic deviatoric stress with the Jaumann rate, and von Mises radial return.
+
+Jaumann rate (e.g. Libersky et al. 1993, Gray, Monaghan & Swift 2001):
+  ds/dt = 2 G (Dv - tr(Dv)/3 I) + W s - s W,
+with L = grad v (L_ab = dv_a/dx_b), Dv = (L + L^T)/2, W = (L - L^T)/2.
+Tensors are 3x3 in 2D as well: the out-of-plane row of L is zero, which is plane
+strain (eps_zz = 0) while s_zz still follows from the deviatoric projection.
+Radial return (Wilkins 1964): s <- s Y / sigma_eq when sigma_eq = sqrt(3/2 s:s) > Y;
+the plastic strain increment is (sigma_eq - Y) / (3 G).
+"""
+
+import math
+
+from awjpipe.jit import njit
+
+
+@njit
+def stress_rate(s, L, G, out):
+    """Write ds/dt [Pa/s] for deviatoric stress s [Pa] and velocity gradient L [1/s]."""
+    tr = (L[0, 0] + L[1, 1] + L[2, 2]) / 3.0
+    for a in range(3):
+        for b in range(3):
+            rot = 0.0
+            for k in range(3):
+                w_ak = 0.5 * (L[a, k] - L[k, a])
+                w_kb = 0.5 * (L[k, b] - L[b, k])
+                rot += w_ak * s[k, b] - s[a, k] * w_kb
+            dev = 0.5 * (L[a, b] + L[b, a])
+            if a == b:
+                dev -= tr
+            out[a, b] = 2.0 * G * dev + rot
+
+
+@njit
+def von_mises(s):
+    """Equivalent stress sqrt(3/2 s:s) [Pa]."""
+    ss = 0.0
+    for a in range(3):
+        for b in range(3):
+            ss += s[a, b] * s[a, b]
+    return math.sqrt(1.5 * ss)
+
+
+@njit
+def equivalent_strain_rate(L):
+    """sqrt(2/3 Dv':Dv') [1/s] of the deviatoric strain rate."""
+    tr = (L[0, 0] + L[1, 1] + L[2, 2]) / 3.0
+    dd = 0.0
+    for a in range(3):
+        for b in range(3):
+            d = 0.5 * (L[a, b] + L[b, a])
+            if a == b:
+                d -= tr
+            dd += d * d
+    return math.sqrt(2.0 / 3.0 * dd)
+
+
+@njit
+def radial_return(s, yield_stress, G):
+    """Scale s onto sigma_eq = Y if above it; return the plastic strain increment."""
+    seq = von_mises(s)
+    if seq <= yield_stress or seq == 0.0:
+        return 0.0
+    scale = yield_stress / seq
+    for a in range(3):
+        for b in range(3):
+            s[a, b] *= scale
+    return (seq - yield_stress) / (3.0 * G)

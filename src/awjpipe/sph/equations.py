@@ -1,0 +1,241 @@
+"""SPH rates of change: the two pair loops and the per-particle passes between them.
+
+Continuity, in the form that stays accurate across density ratios (each particle
+uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
+  drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij,  V_j = m_j / rho_j
+delta-SPH density diffusion within one fluid (Molteni & Colagrossi 2009):
+  + delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) x_ji / r^2
+Velocity gradient of solids, from solid neighbours only (a fluid sliding past does
+not shear the solid's surface), with the kernel-gradient correction of Randles &
+Libersky (1996) / Bonet & Lok (1999) so that a linear velocity field is exact also
+where the kernel is cut by a free surface:
+  L_i = [sum_j V_j (v_j - v_i) (x) grad_i W_ij] . M_i^-1,
+  M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij
+(skipped where M_i is near singular, e.g. a lone particle).
+Momentum with the full Cauchy stress sigma = -p I + s, Monaghan (1992) viscosity
+Pi_ij and the Gray-Monaghan-Swift (2001) artificial stress R:
+  dv_i/dt = sum_j m_j [(sigma_i + sigma_j)/(rho_i rho_j) - Pi_ij I
+                       + (R_i + R_j) f_ij^n] . grad_i W_ij,  f_ij = W(r)/W(dx)
+Energy, the exact counterpart of that momentum equation (total energy is conserved
+pair by pair):  de_i/dt = -1/2 sum_j m_j v_ij . T_ij . grad_i W_ij
+The viscous share 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij and the artificial-stress
+share are booked separately, so an energy budget can name what each one did.
+"""
+
+import math
+
+import numpy as np
+
+from awjpipe.jit import njit, pjit, prange
+from awjpipe.materials import params as P
+from awjpipe.materials.elastic import equivalent_strain_rate, stress_rate
+from awjpipe.sph.kernels import norm, shape_f, shape_w
+
+
+@pjit
+def deviatoric_rates(table, mat, s, L, ds, eps_rate):
+    """Jaumann stress rate and equivalent strain rate for solids; zero for fluids."""
+    for i in prange(s.shape[0]):
+        prm = table[mat[i]]
+        if prm[P.STRENGTH] == P.STRENGTH_NONE:
+            for a in range(3):
+                for b in range(3):
+                    ds[i, a, b] = 0.0
+            eps_rate[i] = 0.0
+            continue
+        stress_rate(s[i], L[i], prm[P.SHEAR], ds[i])
+        eps_rate[i] = equivalent_strain_rate(L[i])
+
+
+@njit
+def _principal_2d(sxx, syy, sxy):
+    """Principal values and rotation (cos, sin) of a symmetric 2x2 tensor."""
+    theta = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+    cs, sn = math.cos(theta), math.sin(theta)
+    s1 = cs * cs * sxx + 2.0 * cs * sn * sxy + sn * sn * syy
+    s2 = sn * sn * sxx - 2.0 * cs * sn * sxy + cs * cs * syy
+    return s1, s2, cs, sn
+
+
+@pjit
+def artificial_stress(table, mat, rho, p, s, dim, R):
+    """R = -eps sigma'/rho^2 for each tensile principal stress sigma' (GMS 2001)."""
+    for i in prange(rho.shape[0]):
+        for a in range(3):
+            for b in range(3):
+                R[i, a, b] = 0.0
+        eps = table[mat[i], P.ART_STRESS]
+        if eps == 0.0:
+            continue
+        scale = -eps / (rho[i] * rho[i])
+        if dim == 2:
+            s1, s2, cs, sn = _principal_2d(s[i, 0, 0] - p[i], s[i, 1, 1] - p[i], s[i, 0, 1])
+            r1 = scale * s1 if s1 > 0.0 else 0.0
+            r2 = scale * s2 if s2 > 0.0 else 0.0
+            R[i, 0, 0] = cs * cs * r1 + sn * sn * r2
+            R[i, 1, 1] = sn * sn * r1 + cs * cs * r2
+            R[i, 0, 1] = cs * sn * (r1 - r2)
+            R[i, 1, 0] = R[i, 0, 1]
+        else:
+            sigma = s[i].copy()
+            for a in range(3):
+                sigma[a, a] -= p[i]
+            w, vec = np.linalg.eigh(sigma)
+            for k in range(3):
+                if w[k] > 0.0:
+                    for a in range(3):
+                        for b in range(3):
+                            R[i, a, b] += scale * w[k] * vec[a, k] * vec[b, k]
+
+
+@njit
+def _corrected_gradient(L, i, dim, l00, l01, l02, l10, l11, l12, l20, l21, l22,
+                        m00, m01, m02, m10, m11, m12, m20, m21, m22, correct):
+    """Store L_i = l . M^-1 (or l where correction is off or M is near singular)."""
+    if dim == 2:
+        m02 = m12 = m20 = m21 = 0.0
+        m22 = 1.0
+    c00 = m11 * m22 - m12 * m21
+    c01 = m02 * m21 - m01 * m22
+    c02 = m01 * m12 - m02 * m11
+    det = m00 * c00 + m10 * c01 + m20 * c02
+    if not correct or det < 0.25:
+        i00, i01, i02, i10, i11, i12, i20, i21, i22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    else:
+        inv = 1.0 / det
+        i00 = c00 * inv
+        i01 = c01 * inv
+        i02 = c02 * inv
+        i10 = (m12 * m20 - m10 * m22) * inv
+        i11 = (m00 * m22 - m02 * m20) * inv
+        i12 = (m02 * m10 - m00 * m12) * inv
+        i20 = (m10 * m21 - m11 * m20) * inv
+        i21 = (m01 * m20 - m00 * m21) * inv
+        i22 = (m00 * m11 - m01 * m10) * inv
+    L[i, 0, 0] = l00 * i00 + l01 * i10 + l02 * i20
+    L[i, 0, 1] = l00 * i01 + l01 * i11 + l02 * i21
+    L[i, 0, 2] = l00 * i02 + l01 * i12 + l02 * i22
+    L[i, 1, 0] = l10 * i00 + l11 * i10 + l12 * i20
+    L[i, 1, 1] = l10 * i01 + l11 * i11 + l12 * i21
+    L[i, 1, 2] = l10 * i02 + l11 * i12 + l12 * i22
+    L[i, 2, 0] = l20 * i00 + l21 * i10 + l22 * i20
+    L[i, 2, 1] = l20 * i01 + l21 * i11 + l22 * i21
+    L[i, 2, 2] = l20 * i02 + l21 * i12 + l22 * i22
+
+
+@njit
+def _ipow(x, n):
+    out = 1.0
+    for _ in range(n):
+        out *= x
+    return out
+
+
+@pjit
+def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
+               av_alpha, av_beta, w_dx, as_exp, correct, drho, L, acc, de, de_visc, de_art):
+    """One pass over all pairs: continuity (+ diffusion), L of solids, momentum, energy."""
+    n, dim = x.shape
+    inv_h = 1.0 / h
+    w_norm = norm(kid, h, dim)
+    f_norm = w_norm * inv_h * inv_h
+    for i in prange(n):
+        mi = mat[i]
+        solid_i = table[mi, P.STRENGTH] != P.STRENGTH_NONE
+        as_i = table[mi, P.ART_STRESS] > 0.0
+        delta = table[mi, P.DIFFUSION]
+        div = 0.0
+        diffusion = 0.0
+        l00 = l01 = l02 = l10 = l11 = l12 = l20 = l21 = l22 = 0.0
+        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        dei = 0.0
+        dvi = 0.0
+        dai = 0.0
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            dx0 = x[i, 0] - x[j, 0]
+            dx1 = x[i, 1] - x[j, 1]
+            dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
+            dv0 = v[i, 0] - v[j, 0]
+            dv1 = v[i, 1] - v[j, 1]
+            dv2 = v[i, 2] - v[j, 2] if dim == 3 else 0.0
+            r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2
+            q = math.sqrt(r2) * inv_h
+            F = f_norm * shape_f(kid, q)
+            if F == 0.0:
+                continue
+            vr = dv0 * dx0 + dv1 * dx1 + dv2 * dx2
+            vol_j = mass[j] / rho[j]
+            div += vol_j * vr * F
+            if delta > 0.0 and mat[j] == mi:
+                diffusion += vol_j * (rho[j] - rho[i]) * F
+            solid_j = table[mat[j], P.STRENGTH] != P.STRENGTH_NONE
+            if solid_i and solid_j:
+                g = -vol_j * F  # dx2 = dv2 = 0 in 2D leaves the third row/column 0
+                l00 += g * dv0 * dx0
+                l01 += g * dv0 * dx1
+                l02 += g * dv0 * dx2
+                l10 += g * dv1 * dx0
+                l11 += g * dv1 * dx1
+                l12 += g * dv1 * dx2
+                l20 += g * dv2 * dx0
+                l21 += g * dv2 * dx1
+                l22 += g * dv2 * dx2
+                m00 += g * dx0 * dx0
+                m01 += g * dx0 * dx1
+                m02 += g * dx0 * dx2
+                m10 += g * dx1 * dx0
+                m11 += g * dx1 * dx1
+                m12 += g * dx1 * dx2
+                m20 += g * dx2 * dx0
+                m21 += g * dx2 * dx1
+                m22 += g * dx2 * dx2
+            inv_rr = 1.0 / (rho[i] * rho[j])
+            visc = 0.0
+            if vr < 0.0:
+                mu = h * vr / (r2 + 0.01 * h * h)
+                visc = (-av_alpha * 0.5 * (c[i] + c[j]) * mu + av_beta * mu * mu) \
+                    / (0.5 * (rho[i] + rho[j]))
+            iso = (p[i] + p[j]) * inv_rr + visc
+            f0 = -iso * dx0
+            f1 = -iso * dx1
+            f2 = -iso * dx2
+            scale = mass[j] * F
+            if solid_i or solid_j:
+                for b in range(dim):
+                    xb = x[i, b] - x[j, b]
+                    f0 += (s[i, 0, b] + s[j, 0, b]) * inv_rr * xb
+                    f1 += (s[i, 1, b] + s[j, 1, b]) * inv_rr * xb
+                    if dim == 3:
+                        f2 += (s[i, 2, b] + s[j, 2, b]) * inv_rr * xb
+                if as_i and mat[j] == mi:
+                    fn = _ipow(shape_w(kid, q) * w_norm / w_dx, as_exp)
+                    g0 = g1 = g2 = 0.0
+                    for b in range(dim):
+                        xb = fn * (x[i, b] - x[j, b])
+                        g0 += (R[i, 0, b] + R[j, 0, b]) * xb
+                        g1 += (R[i, 1, b] + R[j, 1, b]) * xb
+                        if dim == 3:
+                            g2 += (R[i, 2, b] + R[j, 2, b]) * xb
+                    f0 += g0
+                    f1 += g1
+                    f2 += g2
+                    dai -= 0.5 * scale * (dv0 * g0 + dv1 * g1 + dv2 * g2)
+            a0 += scale * f0
+            a1 += scale * f1
+            a2 += scale * f2
+            dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
+            dvi += 0.5 * mass[j] * visc * vr * F
+        drho[i] = rho[i] * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
+        _corrected_gradient(L, i, dim, l00, l01, l02, l10, l11, l12, l20, l21, l22,
+                            m00, m01, m02, m10, m11, m12, m20, m21, m22, correct)
+        acc[i, 0] = a0
+        acc[i, 1] = a1
+        if dim == 3:
+            acc[i, 2] = a2
+        de[i] = dei
+        de_visc[i] = dvi
+        de_art[i] = dai

@@ -1,0 +1,165 @@
+"""Cell-linked neighbour search with particles sorted by cell.
+
+Particles are binned into cubic cells of edge >= the search radius and counting-
+sorted by linear cell index (x fastest). After the caller reorders its arrays by
+`order`, the three cells of a row (cx-1..cx+1 at fixed cy, cz) are one contiguous
+index range, so each particle scans 3 (2D) or 9 (3D) contiguous runs instead of 9
+or 27 cells. The list is a fixed-width table `nbr[i, :nnb[i]]` (self excluded),
+filled in parallel, one row per particle.
+"""
+
+import math
+
+import numpy as np
+
+from awjpipe.jit import njit, pjit, prange
+
+
+@njit
+def _cell_coords(x, i, origin, inv_cell, dims):
+    dim = x.shape[1]
+    cx = min(max(int((x[i, 0] - origin[0]) * inv_cell), 0), dims[0] - 1)
+    cy = min(max(int((x[i, 1] - origin[1]) * inv_cell), 0), dims[1] - 1)
+    cz = 0
+    if dim == 3:
+        cz = min(max(int((x[i, 2] - origin[2]) * inv_cell), 0), dims[2] - 1)
+    return cx, cy, cz
+
+
+@njit
+def _bin_and_sort(x, origin, inv_cell, dims):
+    n = x.shape[0]
+    ncell = dims[0] * dims[1] * dims[2]
+    cell = np.empty(n, np.int64)
+    count = np.zeros(ncell + 1, np.int64)
+    for i in range(n):
+        cx, cy, cz = _cell_coords(x, i, origin, inv_cell, dims)
+        c = cx + dims[0] * (cy + dims[1] * cz)
+        cell[i] = c
+        count[c + 1] += 1
+    for c in range(ncell):
+        count[c + 1] += count[c]
+    start = count.copy()
+    fill = count[:-1].copy()
+    order = np.empty(n, np.int64)
+    for i in range(n):
+        c = cell[i]
+        order[fill[c]] = i
+        fill[c] += 1
+    return order, start
+
+
+class CellGrid:
+    """Cell binning of a particle set; `order` sorts particles by cell."""
+
+    def __init__(self, x: np.ndarray, radius: float):
+        if not radius > 0:
+            raise ValueError(f"neighbour radius must be > 0, got {radius}")
+        dim = x.shape[1]
+        lo = x.min(axis=0)
+        hi = x.max(axis=0)
+        self.origin = np.zeros(3)
+        self.origin[:dim] = lo
+        self.inv_cell = 1.0 / radius
+        dims = np.ones(3, np.int64)
+        dims[:dim] = np.floor((hi - lo) * self.inv_cell).astype(np.int64) + 1
+        self.dims = dims
+        self.order, self.start = _bin_and_sort(x, self.origin, self.inv_cell, self.dims)
+
+
+@pjit
+def _fill_list(x, origin, inv_cell, dims, start, radius, nbr, nnb):
+    """Neighbour rows for particles already sorted by cell; returns overflow flag."""
+    n, dim = x.shape
+    width = nbr.shape[1]
+    r2max = radius * radius
+    overflow = 0
+    for i in prange(n):
+        cx, cy, cz = _cell_coords(x, i, origin, inv_cell, dims)
+        lo_x = max(cx - 1, 0)
+        hi_x = min(cx + 1, dims[0] - 1)
+        z0 = max(cz - 1, 0)
+        z1 = min(cz + 1, dims[2] - 1)
+        count = 0
+        for iz in range(z0, z1 + 1):
+            for iy in range(max(cy - 1, 0), min(cy + 1, dims[1] - 1) + 1):
+                row = dims[0] * (iy + dims[1] * iz)
+                for j in range(start[row + lo_x], start[row + hi_x + 1]):
+                    r2 = 0.0
+                    for d in range(dim):
+                        dx = x[i, d] - x[j, d]
+                        r2 += dx * dx
+                    if r2 < r2max and j != i:
+                        if count < width:
+                            nbr[i, count] = j
+                        count += 1
+        nnb[i] = count
+        if count > width:
+            overflow = max(overflow, count)
+    return overflow
+
+
+def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int):
+    """Neighbours within `radius` of every particle of x (x sorted by `grid.order`).
+
+    Returns (nbr, nnb); the table grows if a particle has more than `width`.
+    """
+    n = x.shape[0]
+    while True:
+        nbr = np.empty((n, width), np.int32)
+        nnb = np.empty(n, np.int32)
+        overflow = _fill_list(x, grid.origin, grid.inv_cell, grid.dims, grid.start,
+                              radius, nbr, nnb)
+        if overflow == 0:
+            return nbr, nnb
+        width = int(math.ceil(overflow * 1.25))
+
+
+def brute_force_pairs(x: np.ndarray, radius: float) -> set[tuple[int, int]]:
+    """All ordered pairs (i, j), i != j, closer than radius: the O(N^2) reference."""
+    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
+    i, j = np.nonzero(d2 < radius * radius)
+    return {(a, b) for a, b in zip(i.tolist(), j.tolist()) if a != b}
+
+
+@njit
+def min_pair_distance(x, nbr, nnb):
+    """Smallest distance between any listed pair [m]."""
+    n, dim = x.shape
+    best = math.inf
+    for i in range(n):
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            r2 = 0.0
+            for d in range(dim):
+                r2 += (x[i, d] - x[j, d]) ** 2
+            best = min(best, r2)
+    return math.sqrt(best)
+
+
+@njit
+def _find(parent, i):
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+@njit
+def cluster_labels(x, nbr, nnb, link):
+    """Connected components of the graph of listed pairs closer than `link` [m]."""
+    n, dim = x.shape
+    parent = np.arange(n)
+    for i in range(n):
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            r2 = 0.0
+            for d in range(dim):
+                r2 += (x[i, d] - x[j, d]) ** 2
+            if r2 < link * link:
+                a, b = _find(parent, i), _find(parent, j)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+    for i in range(n):
+        parent[i] = _find(parent, i)
+    return parent

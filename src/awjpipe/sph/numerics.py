@@ -1,0 +1,59 @@
+"""Numerical settings of the SPH core, validated with one-line errors."""
+
+from dataclasses import dataclass
+
+from awjpipe.config.checks import ConfigError, choice, known_keys, number
+from awjpipe.sph.kernels import KERNELS
+
+
+@dataclass
+class Numerics:
+    """Also the Hydra schema of the `sph` group (hence not frozen)."""
+
+    kernel: str = "cubic_spline"
+    hdx: float = 1.3                 # h / particle spacing
+    cfl: float = 0.3                 # dt <= cfl h / (c + |v|)
+    cfl_acceleration: float = 0.25   # dt <= cfl_acceleration sqrt(h / |a|)
+    dt_floor: float = 1e-14          # [s]; a step below it stops the run
+    av_alpha: float = 1.0            # Monaghan viscosity, linear term
+    av_beta: float = 2.0             # Monaghan viscosity, quadratic term
+    artificial_stress_exponent: int = 4  # n of f_ij^n
+    neighbour_skin: float = 0.1      # extra search radius, fraction of 2h
+    gradient_correction: bool = True  # kernel-gradient correction of the solids' grad v
+    threads: int = 0                 # 0 = all numba threads
+
+
+def numerics_from_config(cfg, prefix="sph") -> Numerics:
+    cfg = dict(cfg or {})
+    known_keys(cfg, Numerics.__dataclass_fields__, prefix)
+    d = Numerics()
+    return Numerics(
+        kernel=choice(cfg, "kernel", prefix, KERNELS, default=d.kernel),
+        hdx=number(cfg, "hdx", prefix, low=1.0, high=2.0, default=d.hdx),
+        cfl=number(cfg, "cfl", prefix, low=0, high=1, low_open=True, default=d.cfl),
+        cfl_acceleration=number(cfg, "cfl_acceleration", prefix, low=0, high=1, low_open=True,
+                                default=d.cfl_acceleration),
+        dt_floor=number(cfg, "dt_floor", prefix, low=0, low_open=True, default=d.dt_floor),
+        av_alpha=number(cfg, "av_alpha", prefix, low=0, high=10, default=d.av_alpha),
+        av_beta=number(cfg, "av_beta", prefix, low=0, high=10, default=d.av_beta),
+        artificial_stress_exponent=_integer(cfg, "artificial_stress_exponent", prefix, 1, 8,
+                                            d.artificial_stress_exponent),
+        neighbour_skin=number(cfg, "neighbour_skin", prefix, low=0, high=1,
+                              default=d.neighbour_skin),
+        gradient_correction=_flag(cfg, "gradient_correction", prefix, d.gradient_correction),
+        threads=_integer(cfg, "threads", prefix, 0, 1024, d.threads),
+    )
+
+
+def _integer(cfg, key, prefix, low, high, default):
+    value = number(cfg, key, prefix, low=low, high=high, default=default)
+    if value != int(value):
+        raise ConfigError(f"{prefix}.{key}: allowed integers in [{low}, {high}], got {value!r}")
+    return int(value)
+
+
+def _flag(cfg, key, prefix, default):
+    value = cfg.get(key, default)
+    if not isinstance(value, bool):
+        raise ConfigError(f"{prefix}.{key}: allowed true or false, got {value!r}")
+    return value

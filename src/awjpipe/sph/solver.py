@@ -1,0 +1,252 @@
+"""Explicit time integration of the SPH system.
+
+Second-order explicit midpoint (predictor-corrector) scheme: rates at the start of
+the step give a half-step predictor, rates at the half step give the full step.
+The step is the smaller of the CFL limit cfl h / (c_i + |v_i|), with each
+material's own sound speed (longitudinal for solids), and the acceleration limit
+cfl_a sqrt(h / |a_i|) (Monaghan 1992). History variables (damage, plastic strain,
+bulking) are committed once per step, at the corrector.
+
+Guards: a step below the floor, or any NaN/Inf, stops the run with a
+SimulationError naming the step, time, particle id, material and quantity; the
+state at the start of that step (the last good one) is restored and handed to the
+`on_failure` callback, which writes it to disk.
+"""
+
+import math
+
+import numba
+import numpy as np
+
+from awjpipe.config.checks import ConfigError
+from awjpipe.jit import njit
+from awjpipe.materials import params as P
+from awjpipe.materials.constitutive import update_state
+from awjpipe.jit import pjit, prange
+from awjpipe.sph.equations import artificial_stress, deviatoric_rates, pair_rates
+from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
+from awjpipe.sph.neighbours import CellGrid, neighbour_list
+
+
+class SimulationError(RuntimeError):
+    """The run cannot continue (time step at its floor, NaN or Inf)."""
+
+
+_FIELDS_CHECKED = ("position", "velocity", "density", "internal energy", "pressure",
+                   "deviatoric stress")
+
+
+@njit
+def _first_nonfinite(x, v, rho, e, p, s):
+    n, dim = x.shape
+    for i in range(n):
+        for d in range(dim):
+            if not math.isfinite(x[i, d]):
+                return i, 0
+            if not math.isfinite(v[i, d]):
+                return i, 1
+        if not math.isfinite(rho[i]) or rho[i] <= 0.0:
+            return i, 2
+        if not math.isfinite(e[i]):
+            return i, 3
+        if not math.isfinite(p[i]):
+            return i, 4
+        for a in range(3):
+            for b in range(3):
+                if not math.isfinite(s[i, a, b]):
+                    return i, 5
+    return -1, -1
+
+
+@njit
+def _time_step(v, acc, c, kinematic, h, cfl, cfl_acc):
+    """(dt, particle index, criterion: 0 CFL, 1 acceleration)."""
+    n, dim = v.shape
+    best, who, crit = math.inf, -1, 0
+    for i in range(n):
+        vv = 0.0
+        aa = 0.0
+        for d in range(dim):
+            vv += v[i, d] ** 2
+            aa += acc[i, d] ** 2
+        dt = cfl * h / (c[i] + math.sqrt(vv))
+        if dt < best:
+            best, who, crit = dt, i, 0
+        if not kinematic[i] and aa > 0.0:
+            dt = cfl_acc * math.sqrt(h / math.sqrt(aa))
+            if dt < best:
+                best, who, crit = dt, i, 1
+    return best, who, crit
+
+
+@pjit
+def _advance_state(start_x, start_v, start_rho, start_e, start_s, acc, drho, de, ds, dt,
+                   x, v, rho, e, s):
+    """state = start + dt * rate; x drifts with the current v (read before v is updated)."""
+    n, dim = x.shape
+    for i in prange(n):
+        for d in range(dim):
+            x[i, d] = start_x[i, d] + dt * v[i, d]
+            v[i, d] = start_v[i, d] + dt * acc[i, d]
+        rho[i] = start_rho[i] + dt * drho[i]
+        e[i] = start_e[i] + dt * de[i]
+        for a in range(3):
+            for b in range(3):
+                s[i, a, b] = start_s[i, a, b] + dt * ds[i, a, b]
+
+
+class Solver:
+    """Advances a Particles set in time; one code path for 2D and 3D."""
+
+    def __init__(self, particles, materials, dx, numerics, on_failure=None):
+        if not dx > 0:
+            raise ConfigError(f"dx: particle spacing must be > 0 m, got {dx!r}")
+        if particles.n == 0:
+            raise ConfigError("particles: the scene produced no particles")
+        if particles.mat.min() < 0 or particles.mat.max() >= len(materials):
+            raise ConfigError(f"particles.mat: allowed [0, {len(materials) - 1}]")
+        if numerics.threads:
+            numba.set_num_threads(min(numerics.threads, numba.config.NUMBA_NUM_THREADS))
+        self.particles = particles
+        self.materials = list(materials)
+        self.table = np.ascontiguousarray(np.stack([m.row for m in self.materials]))
+        self.num = numerics
+        self.dx = float(dx)
+        self.h = numerics.hdx * self.dx
+        self.kid = kernel_id(numerics.kernel)
+        self.dim = particles.dim
+        self.w_dx = kernel_w(self.kid, self.dx, self.h, self.dim)
+        self.radius = SUPPORT * self.h * (1.0 + numerics.neighbour_skin)
+        self.on_failure = on_failure
+        self.t = 0.0
+        self.steps = 0
+        # heat booked from the artificial viscosity and the artificial stress [J] (J/m in 2D)
+        self.viscous_dissipation = 0.0
+        self.artificial_stress_work = 0.0
+        self.dt_history = []
+        self.dt_limiter_counts = {"cfl": 0, "acceleration": 0, "requested": 0}
+        self._width = 32 if self.dim == 2 else 128
+        n = particles.n
+        self._alloc(n)
+        update_state(self.table, particles.mat, particles.rho, particles.e, particles.s,
+                     particles.damage, particles.dp, particles.eps_p, particles.eps_rate,
+                     particles.p, particles.c, False)
+        self._build_neighbours()
+
+    def _alloc(self, n):
+        dim = self.dim
+        self.acc = np.zeros((n, dim))
+        self.drho = np.zeros(n)
+        self.de = np.zeros(n)
+        self.de_visc = np.zeros(n)
+        self.de_art = np.zeros(n)
+        self.ds = np.zeros((n, 3, 3))
+        self.L = np.zeros((n, 3, 3))
+        self.R = np.zeros((n, 3, 3))
+
+    def _build_neighbours(self):
+        pt = self.particles
+        grid = CellGrid(pt.x, self.radius)
+        pt.permute(grid.order)
+        self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width)
+        self._width = self.nbr.shape[1]
+        self._x_at_build = pt.x.copy()
+
+    def _neighbours_stale(self):
+        moved = np.sqrt(((self.particles.x - self._x_at_build) ** 2).sum(axis=1)).max()
+        return 2.0 * moved > self.radius - SUPPORT * self.h
+
+    def rates(self):
+        """Evaluate all rates of change at the current particle state."""
+        pt = self.particles
+        artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R)
+        pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
+                   self.nnb, self.table, self.kid, self.h, self.num.av_alpha, self.num.av_beta,
+                   self.w_dx, self.num.artificial_stress_exponent, self.num.gradient_correction,
+                   self.drho, self.L, self.acc,
+                   self.de, self.de_visc, self.de_art)
+        deviatoric_rates(self.table, pt.mat, pt.s, self.L, self.ds, pt.eps_rate)
+        self.acc[pt.kinematic] = 0.0
+
+    def _advance(self, start, dt, commit):
+        """Set the state to start + dt * rates; positions drift with the current v."""
+        pt = self.particles
+        _advance_state(start.x, start.v, start.rho, start.e, start.s, self.acc, self.drho,
+                       self.de, self.ds, dt, pt.x, pt.v, pt.rho, pt.e, pt.s)
+        update_state(self.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage, pt.dp, pt.eps_p,
+                     pt.eps_rate, pt.p, pt.c, commit)
+
+    def step(self, dt_max=math.inf):
+        """Advance one step (at most dt_max); returns the step taken [s]."""
+        if self._neighbours_stale():
+            self._build_neighbours()
+        pt = self.particles
+        start = pt.copy()
+        self.rates()
+        dt, who, crit = _time_step(pt.v, self.acc, pt.c, pt.kinematic, self.h,
+                                   self.num.cfl, self.num.cfl_acceleration)
+        if not dt >= self.num.dt_floor:
+            self._fail(start, self._floor_message(dt, who, crit))
+        if dt > dt_max:
+            self.dt_limiter_counts["requested"] += 1
+            dt = dt_max
+        else:
+            self.dt_limiter_counts["cfl" if crit == 0 else "acceleration"] += 1
+        self._advance(start, 0.5 * dt, commit=False)
+        self.rates()
+        self._advance(start, dt, commit=True)
+        self.viscous_dissipation += dt * float(np.dot(pt.mass, self.de_visc))
+        self.artificial_stress_work += dt * float(np.dot(pt.mass, self.de_art))
+        bad, field = _first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p, pt.s)
+        if bad >= 0:
+            self._fail(start, f"{_FIELDS_CHECKED[field]} is not finite", pt.pid[bad],
+                       pt.mat[bad])
+        self.t += dt
+        self.steps += 1
+        self.dt_history.append(dt)
+        return dt
+
+    def _floor_message(self, dt, who, crit):
+        pt = self.particles
+        speed = float(np.linalg.norm(pt.v[who]))
+        what = (f"CFL: c={pt.c[who]:.4g} m/s, |v|={speed:.4g} m/s" if crit == 0 else
+                f"acceleration: |a|={np.linalg.norm(self.acc[who]):.4g} m/s^2")
+        return (f"time step {dt:.4g} s below the floor {self.num.dt_floor:.4g} s, limited by "
+                f"{what}", pt.pid[who], pt.mat[who])
+
+    def _fail(self, start, message, pid=None, mat=None):
+        if isinstance(message, tuple):
+            message, pid, mat = message
+        self.particles = start
+        text = (f"step {self.steps + 1}, t={self.t:.6e} s, particle id {int(pid)} "
+                f"({self.materials[int(mat)].name}): {message}")
+        if self.on_failure is not None:
+            self.on_failure(start, text)
+        raise SimulationError(text)
+
+    def run_until(self, t_end, callback=None):
+        """Step until t_end [s], landing on it exactly; callback(solver) after each step."""
+        while self.t < t_end * (1.0 - 1e-12):
+            self.step(t_end - self.t)
+            if callback is not None:
+                callback(self)
+
+    # energy bookkeeping [J] (J/m per unit depth in 2D)
+    def kinetic_energy(self):
+        pt = self.particles
+        return 0.5 * float(np.dot(pt.mass, (pt.v**2).sum(axis=1)))
+
+    def internal_energy(self):
+        pt = self.particles
+        return float(np.dot(pt.mass, pt.e))
+
+    def strain_energy(self):
+        """Elastic energy stored in solids: V (s:s/(4G) + p^2/(2K))."""
+        pt = self.particles
+        G = self.table[pt.mat, P.SHEAR]
+        K = self.table[pt.mat, P.K1]
+        solid = self.table[pt.mat, P.STRENGTH] != P.STRENGTH_NONE
+        vol = pt.mass / pt.rho
+        dev = (pt.s**2).sum(axis=(1, 2)) / (4.0 * np.where(solid, G, 1.0))
+        vol_e = pt.p**2 / (2.0 * np.where(solid, K, 1.0))
+        return float(np.sum(np.where(solid, vol * (dev + vol_e), 0.0)))

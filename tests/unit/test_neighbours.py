@@ -1,0 +1,34 @@
+"""Cell-linked neighbour list against the O(N^2) brute force."""
+
+import numpy as np
+import pytest
+
+from awjpipe.sph.neighbours import CellGrid, brute_force_pairs, neighbour_list
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("layout", ["uniform", "clustered"])
+def test_neighbour_list_equals_brute_force(dim, layout):
+    rng = np.random.default_rng(7 + dim)
+    n = 600 if dim == 2 else 900
+    x = rng.random((n, dim))
+    if layout == "clustered":  # a dense blob inside a sparse cloud, over-filling rows
+        x[: n // 2] = 0.5 + 0.03 * rng.standard_normal((n // 2, dim))
+    radius = 0.09 if dim == 2 else 0.15
+    grid = CellGrid(x, radius)
+    xs = x[grid.order]
+    nbr, nnb = neighbour_list(xs, grid, radius, width=4)  # too narrow: must grow
+    found = {(int(grid.order[i]), int(grid.order[j]))
+             for i in range(n) for j in nbr[i, :nnb[i]]}
+    assert found == brute_force_pairs(x, radius)
+    assert nbr.shape[1] >= nnb.max()
+
+
+def test_cell_order_sorts_by_cell():
+    rng = np.random.default_rng(3)
+    x = rng.random((400, 2))
+    grid = CellGrid(x, 0.1)
+    cells = np.floor((x[grid.order] - x.min(axis=0)) / 0.1).astype(int)
+    linear = cells[:, 0] + grid.dims[0] * cells[:, 1]
+    assert np.all(np.diff(linear) >= 0)
+    assert sorted(grid.order.tolist()) == list(range(400))

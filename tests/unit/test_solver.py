@@ -1,0 +1,126 @@
+"""Integrator-level properties: conservation in a closed system, parallel = serial,
+and the guards that stop a run with a clear message and keep the last good state."""
+
+import h5py
+import numba
+import numpy as np
+import pytest
+
+from awjpipe.io.state import write_state
+from awjpipe.scenes.geometry import lattice
+from awjpipe.sph.numerics import Numerics
+from awjpipe.sph.particles import Particles
+from awjpipe.sph.solver import SimulationError, Solver
+
+DX = 1.0e-5
+
+
+def closed_system(material, dim=2):
+    """Water blob and abrasive grain striking a free ZrO2 block: three materials, no walls."""
+    mats = [material("water"), material("abrasive"), material("zro2")]
+    rng = np.random.default_rng(11)
+    lo = [0.0] * dim
+    block = lattice(lo, [12 * DX] + [10 * DX] * (dim - 1), DX)
+    water = lattice([3 * DX] + [2 * DX] * (dim - 1), [9 * DX] + [8 * DX] * (dim - 1), DX)
+    water[:, -1] += 10.5 * DX if dim == 2 else 0.0
+    if dim == 3:
+        water[:, 2] += 10.5 * DX
+    grain = lattice([1 * DX] + [2 * DX] * (dim - 1), [3 * DX] + [4 * DX] * (dim - 1), DX)
+    grain[:, -1] += 11.0 * DX
+    parts = []
+    for x, m, speed in ((block, 2, 0.0), (water, 0, -300.0), (grain, 1, -300.0)):
+        v = np.zeros_like(x)
+        v[:, -1] = speed
+        v += rng.normal(0.0, 1.0, v.shape)
+        rho = mats[m].density
+        parts.append(Particles.create(x, v, rho * DX**dim, rho, m))
+    return Particles.concatenate(parts), mats
+
+
+def momentum(pt):
+    return (pt.mass[:, None] * pt.v).sum(axis=0)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_linear_momentum_conserved(material, dim):
+    pt, mats = closed_system(material, dim)
+    solver = Solver(pt, mats, DX, Numerics())
+    p0 = momentum(solver.particles)
+    scale = float((solver.particles.mass * np.linalg.norm(solver.particles.v, axis=1)).sum())
+    steps = 1000 if dim == 2 else 200
+    for _ in range(steps):
+        solver.step()
+    drift = np.abs(momentum(solver.particles) - p0).max() / scale
+    assert drift < 1e-10
+    assert solver.particles.damage.max() > 0.0   # the impact did reach the JH-2 branch
+
+
+def test_total_energy_conserved(material):
+    pt, mats = closed_system(material)
+    solver = Solver(pt, mats, DX, Numerics())
+    e0 = solver.kinetic_energy() + solver.internal_energy()
+    for _ in range(300):
+        solver.step()
+    e1 = solver.kinetic_energy() + solver.internal_energy()
+    assert abs(e1 - e0) / e0 < 1e-3
+
+
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
+def test_parallel_equals_serial(material):
+    results = []
+    for threads in (1, 2):
+        pt, mats = closed_system(material)
+        solver = Solver(pt, mats, DX, Numerics(threads=threads))
+        for _ in range(60):
+            solver.step()
+        p = solver.particles
+        order = np.argsort(p.pid)
+        results.append([p.x[order], p.v[order], p.rho[order], p.s[order], p.damage[order]])
+    numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    for serial, parallel in zip(*results):
+        scale = max(np.abs(serial).max(), 1e-300)
+        assert np.abs(serial - parallel).max() <= 1e-12 * scale
+
+
+class _Poisoned(Solver):
+    """A solver whose corrector acceleration turns NaN for particle 7 at step 5."""
+
+    calls = 0
+
+    def rates(self):
+        super().rates()
+        self.calls += 1
+        if self.calls == 2 * 5:
+            self.acc[self.particles.pid == 7] = np.nan
+
+
+def test_nan_stops_run_with_named_particle_and_keeps_last_good_state(material, tmp_path):
+    pt, mats = closed_system(material)
+    saved = {}
+
+    def on_failure(state, message):
+        write_state(tmp_path / "last_good_state.h5", state, mats, solver.t, message)
+        saved["x"] = state.x.copy()
+
+    solver = _Poisoned(pt, mats, DX, Numerics(), on_failure)
+    for _ in range(4):
+        solver.step()
+    x_before = solver.particles.x.copy()
+    with pytest.raises(SimulationError) as err:
+        solver.step()
+    msg = str(err.value)
+    assert msg.startswith("step 5, t=") and "particle id 7" in msg
+    assert "not finite" in msg and "(zro2)" in msg and "velocity" in msg
+    np.testing.assert_array_equal(solver.particles.x, x_before)   # restored, not NaN
+    with h5py.File(tmp_path / "last_good_state.h5") as f:
+        np.testing.assert_array_equal(f["x"][...], x_before)
+        assert np.isfinite(f["v"][...]).all()
+        assert "particle id 7" in f.attrs["note"]
+
+
+def test_time_step_floor_stops_run(material):
+    pt, mats = closed_system(material)
+    solver = Solver(pt, mats, DX, Numerics(dt_floor=1e-6))
+    with pytest.raises(SimulationError, match=r"^step 1, .*below the floor .*CFL"):
+        solver.step()
+    assert solver.steps == 0
