@@ -40,3 +40,17 @@ def test_gradient_factor_is_dw_dr_over_r(kernel, dim):
         assert kernel_grad_factor(kid, r, h, dim) * r == pytest.approx(dwdr, rel=1e-6)
     assert kernel_w(kid, 2.0 * h, h, dim) == 0.0
     assert kernel_grad_factor(kid, 2.0 * h, h, dim) == 0.0
+
+
+def test_symmetric_eigen3_matches_numpy():
+    from awjpipe.sph.equations import symmetric_eigen3
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        a = rng.normal(size=(3, 3))
+        a = a + a.T
+        if _ % 10 == 0:
+            a[0, 1] = a[1, 0] = a[0, 2] = a[2, 0] = 0.0   # partly diagonal already
+        work, vec = a.copy(), np.zeros((3, 3))
+        symmetric_eigen3(work, vec)
+        np.testing.assert_allclose(np.sort(np.diag(work)), np.linalg.eigvalsh(a), atol=1e-12)
+        np.testing.assert_allclose(vec @ np.diag(np.diag(work)) @ vec.T, a, atol=1e-12)

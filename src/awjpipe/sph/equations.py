@@ -57,9 +57,44 @@ def _principal_2d(sxx, syy, sxy):
     return s1, s2, cs, sn
 
 
+@njit
+def symmetric_eigen3(a, vec):
+    """Cyclic Jacobi: diagonalise the symmetric 3x3 `a` in place (eigenvalues on its
+    diagonal) and write the eigenvectors as the columns of `vec`. No allocation, so
+    it is safe and fast inside prange."""
+    for r in range(3):
+        for k in range(3):
+            vec[r, k] = 1.0 if r == k else 0.0
+    for _ in range(32):
+        off = a[0, 1] ** 2 + a[0, 2] ** 2 + a[1, 2] ** 2
+        if off <= 1e-30 * (a[0, 0] ** 2 + a[1, 1] ** 2 + a[2, 2] ** 2) or off == 0.0:
+            return
+        for pp, qq in ((0, 1), (0, 2), (1, 2)):
+            apq = a[pp, qq]
+            if apq == 0.0:
+                continue
+            theta = (a[qq, qq] - a[pp, pp]) / (2.0 * apq)
+            t = (1.0 if theta >= 0.0 else -1.0) / (abs(theta) + math.sqrt(theta * theta + 1.0))
+            cs = 1.0 / math.sqrt(t * t + 1.0)
+            sn = t * cs
+            for k in range(3):
+                akp, akq = a[k, pp], a[k, qq]
+                a[k, pp] = cs * akp - sn * akq
+                a[k, qq] = sn * akp + cs * akq
+            for k in range(3):
+                apk, aqk = a[pp, k], a[qq, k]
+                a[pp, k] = cs * apk - sn * aqk
+                a[qq, k] = sn * apk + cs * aqk
+            for k in range(3):
+                vkp, vkq = vec[k, pp], vec[k, qq]
+                vec[k, pp] = cs * vkp - sn * vkq
+                vec[k, qq] = sn * vkp + cs * vkq
+
+
 @pjit
-def artificial_stress(table, mat, rho, p, s, dim, R):
-    """R = -eps sigma'/rho^2 for each tensile principal stress sigma' (GMS 2001)."""
+def artificial_stress(table, mat, rho, p, s, dim, R, work, vecs):
+    """R = -eps sigma'/rho^2 for each tensile principal stress sigma' (GMS 2001);
+    `work` and `vecs` are (N, 3, 3) scratch for the 3D eigen-decomposition."""
     for i in prange(rho.shape[0]):
         for a in range(3):
             for b in range(3):
@@ -77,15 +112,18 @@ def artificial_stress(table, mat, rho, p, s, dim, R):
             R[i, 0, 1] = cs * sn * (r1 - r2)
             R[i, 1, 0] = R[i, 0, 1]
         else:
-            sigma = s[i].copy()
+            sigma = work[i]
+            vec = vecs[i]
             for a in range(3):
-                sigma[a, a] -= p[i]
-            w, vec = np.linalg.eigh(sigma)
+                for b in range(3):
+                    sigma[a, b] = s[i, a, b] - (p[i] if a == b else 0.0)
+            symmetric_eigen3(sigma, vec)
             for k in range(3):
-                if w[k] > 0.0:
+                if sigma[k, k] > 0.0:
+                    rk = scale * sigma[k, k]
                     for a in range(3):
                         for b in range(3):
-                            R[i, a, b] += scale * w[k] * vec[a, k] * vec[b, k]
+                            R[i, a, b] += rk * vec[a, k] * vec[b, k]
 
 
 @njit
@@ -139,11 +177,24 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
     inv_h = 1.0 / h
     w_norm = norm(kid, h, dim)
     f_norm = w_norm * inv_h * inv_h
+    eta2 = 0.01 * h * h
+    solid = np.empty(n, np.bool_)
+    inv_rho = np.empty(n)
+    vol = np.empty(n)
+    for i in prange(n):
+        solid[i] = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+        inv_rho[i] = 1.0 / rho[i]
+        vol[i] = mass[i] * inv_rho[i]
     for i in prange(n):
         mi = mat[i]
-        solid_i = table[mi, P.STRENGTH] != P.STRENGTH_NONE
+        solid_i = solid[i]
         as_i = table[mi, P.ART_STRESS] > 0.0
         delta = table[mi, P.DIFFUSION]
+        xi0, xi1 = x[i, 0], x[i, 1]
+        vi0, vi1 = v[i, 0], v[i, 1]
+        xi2 = x[i, 2] if dim == 3 else 0.0
+        vi2 = v[i, 2] if dim == 3 else 0.0
+        rho_i, p_i, c_i, inv_rho_i = rho[i], p[i], c[i], inv_rho[i]
         div = 0.0
         diffusion = 0.0
         l00 = l01 = l02 = l10 = l11 = l12 = l20 = l21 = l22 = 0.0
@@ -156,70 +207,75 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
         dai = 0.0
         for k in range(nnb[i]):
             j = nbr[i, k]
-            dx0 = x[i, 0] - x[j, 0]
-            dx1 = x[i, 1] - x[j, 1]
-            dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
-            dv0 = v[i, 0] - v[j, 0]
-            dv1 = v[i, 1] - v[j, 1]
-            dv2 = v[i, 2] - v[j, 2] if dim == 3 else 0.0
+            dx0 = xi0 - x[j, 0]
+            dx1 = xi1 - x[j, 1]
+            dx2 = xi2 - x[j, 2] if dim == 3 else 0.0
+            dv0 = vi0 - v[j, 0]
+            dv1 = vi1 - v[j, 1]
+            dv2 = vi2 - v[j, 2] if dim == 3 else 0.0
             r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2
             q = math.sqrt(r2) * inv_h
             F = f_norm * shape_f(kid, q)
             if F == 0.0:
                 continue
             vr = dv0 * dx0 + dv1 * dx1 + dv2 * dx2
-            vol_j = mass[j] / rho[j]
+            vol_j = vol[j]
             div += vol_j * vr * F
             if delta > 0.0 and mat[j] == mi:
-                diffusion += vol_j * (rho[j] - rho[i]) * F
-            solid_j = table[mat[j], P.STRENGTH] != P.STRENGTH_NONE
+                diffusion += vol_j * (rho[j] - rho_i) * F
+            solid_j = solid[j]
             if solid_i and solid_j:
-                g = -vol_j * F  # dx2 = dv2 = 0 in 2D leaves the third row/column 0
+                g = -vol_j * F
                 l00 += g * dv0 * dx0
                 l01 += g * dv0 * dx1
-                l02 += g * dv0 * dx2
                 l10 += g * dv1 * dx0
                 l11 += g * dv1 * dx1
-                l12 += g * dv1 * dx2
-                l20 += g * dv2 * dx0
-                l21 += g * dv2 * dx1
-                l22 += g * dv2 * dx2
-                m00 += g * dx0 * dx0
-                m01 += g * dx0 * dx1
-                m02 += g * dx0 * dx2
-                m10 += g * dx1 * dx0
-                m11 += g * dx1 * dx1
-                m12 += g * dx1 * dx2
-                m20 += g * dx2 * dx0
-                m21 += g * dx2 * dx1
-                m22 += g * dx2 * dx2
-            inv_rr = 1.0 / (rho[i] * rho[j])
+                if dim == 3:
+                    l02 += g * dv0 * dx2
+                    l12 += g * dv1 * dx2
+                    l20 += g * dv2 * dx0
+                    l21 += g * dv2 * dx1
+                    l22 += g * dv2 * dx2
+                if correct:
+                    m00 += g * dx0 * dx0
+                    m01 += g * dx0 * dx1
+                    m10 += g * dx1 * dx0
+                    m11 += g * dx1 * dx1
+                    if dim == 3:
+                        m02 += g * dx0 * dx2
+                        m12 += g * dx1 * dx2
+                        m20 += g * dx2 * dx0
+                        m21 += g * dx2 * dx1
+                        m22 += g * dx2 * dx2
+            inv_rr = inv_rho_i * inv_rho[j]
             visc = 0.0
             if vr < 0.0:
-                mu = h * vr / (r2 + 0.01 * h * h)
-                visc = (-av_alpha * 0.5 * (c[i] + c[j]) * mu + av_beta * mu * mu) \
-                    / (0.5 * (rho[i] + rho[j]))
-            iso = (p[i] + p[j]) * inv_rr + visc
+                mu = h * vr / (r2 + eta2)
+                visc = (-av_alpha * 0.5 * (c_i + c[j]) * mu + av_beta * mu * mu) \
+                    * 2.0 / (rho_i + rho[j])
+            iso = (p_i + p[j]) * inv_rr + visc
             f0 = -iso * dx0
             f1 = -iso * dx1
             f2 = -iso * dx2
             scale = mass[j] * F
             if solid_i or solid_j:
-                for b in range(dim):
-                    xb = x[i, b] - x[j, b]
-                    f0 += (s[i, 0, b] + s[j, 0, b]) * inv_rr * xb
-                    f1 += (s[i, 1, b] + s[j, 1, b]) * inv_rr * xb
-                    if dim == 3:
-                        f2 += (s[i, 2, b] + s[j, 2, b]) * inv_rr * xb
+                f0 += ((s[i, 0, 0] + s[j, 0, 0]) * dx0 + (s[i, 0, 1] + s[j, 0, 1]) * dx1) * inv_rr
+                f1 += ((s[i, 1, 0] + s[j, 1, 0]) * dx0 + (s[i, 1, 1] + s[j, 1, 1]) * dx1) * inv_rr
+                if dim == 3:
+                    f0 += (s[i, 0, 2] + s[j, 0, 2]) * dx2 * inv_rr
+                    f1 += (s[i, 1, 2] + s[j, 1, 2]) * dx2 * inv_rr
+                    f2 += ((s[i, 2, 0] + s[j, 2, 0]) * dx0 + (s[i, 2, 1] + s[j, 2, 1]) * dx1
+                           + (s[i, 2, 2] + s[j, 2, 2]) * dx2) * inv_rr
                 if as_i and mat[j] == mi:
                     fn = _ipow(shape_w(kid, q) * w_norm / w_dx, as_exp)
-                    g0 = g1 = g2 = 0.0
-                    for b in range(dim):
-                        xb = fn * (x[i, b] - x[j, b])
-                        g0 += (R[i, 0, b] + R[j, 0, b]) * xb
-                        g1 += (R[i, 1, b] + R[j, 1, b]) * xb
-                        if dim == 3:
-                            g2 += (R[i, 2, b] + R[j, 2, b]) * xb
+                    g0 = ((R[i, 0, 0] + R[j, 0, 0]) * dx0 + (R[i, 0, 1] + R[j, 0, 1]) * dx1) * fn
+                    g1 = ((R[i, 1, 0] + R[j, 1, 0]) * dx0 + (R[i, 1, 1] + R[j, 1, 1]) * dx1) * fn
+                    g2 = 0.0
+                    if dim == 3:
+                        g0 += (R[i, 0, 2] + R[j, 0, 2]) * dx2 * fn
+                        g1 += (R[i, 1, 2] + R[j, 1, 2]) * dx2 * fn
+                        g2 = ((R[i, 2, 0] + R[j, 2, 0]) * dx0 + (R[i, 2, 1] + R[j, 2, 1]) * dx1
+                              + (R[i, 2, 2] + R[j, 2, 2]) * dx2) * fn
                     f0 += g0
                     f1 += g1
                     f2 += g2
@@ -229,7 +285,7 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             a2 += scale * f2
             dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
             dvi += 0.5 * mass[j] * visc * vr * F
-        drho[i] = rho[i] * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
+        drho[i] = rho_i * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
         _corrected_gradient(L, i, dim, l00, l01, l02, l10, l11, l12, l20, l21, l22,
                             m00, m01, m02, m10, m11, m12, m20, m21, m22, correct)
         acc[i, 0] = a0

@@ -143,6 +143,8 @@ class Solver:
         self.ds = np.zeros((n, 3, 3))
         self.L = np.zeros((n, 3, 3))
         self.R = np.zeros((n, 3, 3))
+        self._work = np.zeros((n, 3, 3))
+        self._vecs = np.zeros((n, 3, 3))
 
     def _build_neighbours(self):
         pt = self.particles
@@ -159,7 +161,8 @@ class Solver:
     def rates(self):
         """Evaluate all rates of change at the current particle state."""
         pt = self.particles
-        artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R)
+        artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
+                          self._work, self._vecs)
         pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
                    self.nnb, self.table, self.kid, self.h, self.num.av_alpha, self.num.av_beta,
                    self.w_dx, self.num.artificial_stress_exponent, self.num.gradient_correction,

@@ -1,0 +1,112 @@
+"""Throughput of the SPH core on an elastic ZrO2 block (2D plane strain and 3D).
+
+Reports, per problem size and thread count, the median over repeats of
+particle-steps/s, particle right-hand-side evaluations/s (two per step: the
+integrator is a predictor-corrector; cell build and neighbour list included) and
+pair interactions/s (pairs inside the 2h support, per evaluation). Compile (or
+cache-load) time is the first step in a fresh process, reported separately.
+
+    python benchmarks/throughput.py [--sizes 1e4 1e5] [--repeats 5] [--out FILE]
+"""
+
+import argparse
+import json
+import math
+import statistics
+import time
+import warnings
+
+import numba
+import numpy as np
+
+from awjpipe.materials.catalog import load_material
+from awjpipe.scenes.geometry import lattice
+from awjpipe.sph.numerics import Numerics
+from awjpipe.sph.particles import Particles
+from awjpipe.sph.solver import Solver
+
+DX = 1.0e-5  # m
+
+
+def elastic_block(dim, n_target):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        zro2 = load_material("zro2", {"strength": "elastic"})
+    side = round(n_target ** (1.0 / dim))
+    x = lattice([0.0] * dim, [side * DX] * dim, DX)
+    rng = np.random.default_rng(1)
+    v = rng.normal(0.0, 1.0, x.shape)  # m/s: a little motion so every term works
+    return Particles.create(x, v, zro2.density * DX**dim, zro2.density, 0), [zro2]
+
+
+def pairs_in_support(solver):
+    p = solver.particles
+    total = 0
+    for i in range(p.n):
+        d = p.x[solver.nbr[i, :solver.nnb[i]]] - p.x[i]
+        total += int(((d**2).sum(axis=1) < (2.0 * solver.h) ** 2).sum())
+    return total
+
+
+def measure(dim, n_target, threads, repeats, steps):
+    numba.set_num_threads(threads)
+    pt, mats = elastic_block(dim, n_target)
+    t0 = time.perf_counter()
+    solver = Solver(pt, mats, DX, Numerics(threads=threads))
+    solver.step()
+    first = time.perf_counter() - t0
+    pairs = pairs_in_support(solver)
+    rates = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        for _ in range(steps):
+            solver.step()
+        rates.append(steps / (time.perf_counter() - t))
+    steps_per_s = statistics.median(rates)
+    n = solver.particles.n
+    return {"dim": dim, "particles": n, "threads": threads,
+            "neighbours_in_support": pairs / n, "first_step_s": first,
+            "particle_steps_per_s": n * steps_per_s,
+            "particle_rhs_per_s": 2 * n * steps_per_s,
+            "pair_interactions_per_s": 2 * pairs * steps_per_s,
+            "spread_particle_steps_per_s": [n * min(rates), n * max(rates)]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=float, nargs="+", default=[1e4, 1e5])
+    ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
+    ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--out", default="results/benchmarks/throughput.json")
+    args = ap.parse_args()
+    t_compile = time.perf_counter()
+    measure(2, 400, 1, 1, 1)  # compile or load every kernel once
+    measure(3, 400, 1, 1, 1)
+    compile_s = time.perf_counter() - t_compile
+    rows = []
+    for dim in args.dims:
+        for size in args.sizes:
+            for threads in args.threads:
+                if threads > numba.config.NUMBA_NUM_THREADS:
+                    continue
+                steps = max(2, int(2e6 / size / (10 if dim == 3 else 1)))
+                row = measure(dim, int(size), threads, args.repeats, steps)
+                rows.append(row)
+                print(f"{dim}D n={row['particles']:>7d} threads={threads} "
+                      f"nb={row['neighbours_in_support']:.1f} "
+                      f"particle-RHS/s={row['particle_rhs_per_s']:.3g} "
+                      f"pairs/s={row['pair_interactions_per_s']:.3g} "
+                      f"particle-steps/s={row['particle_steps_per_s']:.3g}", flush=True)
+    print(f"compile or cache load of all kernels: {compile_s:.1f} s")
+    from pathlib import Path
+
+    from awjpipe.io.atomic import write_json
+    write_json(Path(args.out), {"compile_or_cache_load_s": compile_s, "rows": rows,
+                                "numba_threads_available": numba.config.NUMBA_NUM_THREADS,
+                                "note": "medians of --repeats timed blocks"})
+    return 0 if all(math.isfinite(r["particle_rhs_per_s"]) for r in rows) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

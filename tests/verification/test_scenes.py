@@ -1,0 +1,59 @@
+"""Verification scenes against their closed forms, run exactly as `awjpipe-run` runs
+them (same configs, same stage function); each writes metrics.json."""
+
+import json
+
+import pytest
+
+from awjpipe.cli import run_scene
+
+
+def _run(compose, tmp_path, overrides):
+    result = run_scene(compose(overrides), tmp_path)
+    on_disk = json.loads((tmp_path / "metrics.json").read_text())
+    assert on_disk["metrics"].keys() == result["metrics"].keys()
+    return result["metrics"]
+
+
+@pytest.mark.parametrize("target, speed, closed_form", [
+    ("rigid", 300.0, 650e6), ("zro2", 300.0, 607e6),
+    ("rigid", 150.0, 276e6), ("zro2", 150.0, 261e6),
+])
+def test_water_hammer_plateau(compose, tmp_path, target, speed, closed_form):
+    m = _run(compose, tmp_path, ["scene=water_hammer", f"scene.target={target}",
+                                 f"scene.speed={speed}"])
+    plateau = m["plateau_pressure"]
+    assert plateau["target"] == pytest.approx(closed_form, rel=2e-3)  # physics notes sec. 4
+    assert abs(plateau["measured"] - plateau["target"]) <= 0.10 * plateau["target"]
+    assert m["peak_pressure"]["measured"] >= plateau["measured"]
+
+
+def test_elastic_bar_wave_speed(compose, tmp_path):
+    m = _run(compose, tmp_path, ["scene=elastic_bar"])["wave_speed"]
+    assert m["target"] == pytest.approx(6641.0, abs=1.0)
+    assert abs(m["measured"] - m["target"]) <= 0.03 * m["target"]
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known miss: measured period 0.314 s (+24 %) at 8 layers, 0.296 s (+16 %) with "
+    "sph.gradient_correction=true; the error falls roughly as 1/layers (12 layers: +11 %)"))
+def test_oscillating_plate_period(compose, tmp_path):
+    m = _run(compose, tmp_path, ["scene=oscillating_plate"])["period"]
+    assert m["target"] == pytest.approx(0.254, abs=5e-4)
+    assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
+
+
+def test_rings_rebound_whole(compose, tmp_path):
+    m = _run(compose, tmp_path, ["scene=rings"])
+    assert m["first_rebound_time"]["passed"]
+    assert m["min_pair_distance"]["measured"] >= 0.3
+    assert m["fragments_per_ring"]["measured"] == [1, 1]
+    assert m["energy_budget"]["measured"] <= 0.05
+
+
+def test_jh2_point_drivers(compose, tmp_path):
+    m = _run(compose, tmp_path, ["scene=jh2_point"])
+    failed = [k for k, v in m.items() if not v["passed"]]
+    assert failed == []
+    assert m["uniaxial_yield_axial_stress"]["rel_error"] < 0.01
+    assert m["hydrostatic_pressure"]["rel_error"] < 1e-9
