@@ -35,8 +35,8 @@ def test_elastic_bar_wave_speed(compose, tmp_path):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "known miss: measured period 0.314 s (+24 %) at 8 layers, 0.296 s (+16 %) with "
-    "sph.gradient_correction=true; the error falls roughly as 1/layers (12 layers: +11 %)"))
+    "known miss: period 0.316 s (+24 %) at 8 layers; 0.295 s (+16 %) with "
+    "sph.gradient_correction=true; about +11 % at 12 layers with the correction"))
 def test_oscillating_plate_period(compose, tmp_path):
     m = _run(compose, tmp_path, ["scene=oscillating_plate"])["period"]
     assert m["target"] == pytest.approx(0.254, abs=5e-4)

@@ -4,8 +4,9 @@ Thin-plate closed form: omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), kL = 1.875, w
 E and nu from the material's K and G. The plate starts straight with the first
 cantilever mode's velocity profile
   v_y(x) = V f(x)/f(L),  f = (sin kL + sinh kL)(cos kx - cosh kx) - (cos kL + cosh kL)(sin kx - sinh kx),
-V = tip_speed_fraction * sqrt(K/rho). The measured period is twice the time between
-the tip's first two zero crossings, which is insensitive to a drift of the mean.
+V = tip_speed_fraction * sqrt(K/rho). The tip velocity starts at its maximum and
+crosses zero at T/4 and 3T/4: the measured period is twice the time between those
+two crossings, so 1.1 closed-form periods suffice for a period up to 45 % longer.
 """
 
 import math
@@ -68,16 +69,16 @@ def run(cfg, outdir):
     def track(s):
         p = s.particles
         times.append(s.t)
-        tip.append(float(p.x[np.isin(p.pid, tip_ids), 1].mean()))
+        tip.append(float(p.v[np.isin(p.pid, tip_ids), 1].mean()))
 
     wall0 = time.perf_counter()
     solver.run_until(periods * period, track)
     t, y = np.array(times), np.array(tip)
     crossings = []
     for k in range(1, len(y)):
-        if y[k - 1] * y[k] < 0.0 and t[k] > 0.1 * period:
+        if y[k - 1] * y[k] < 0.0:
             crossings.append(t[k - 1] - y[k - 1] * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
     measured = 2.0 * (crossings[1] - crossings[0]) if len(crossings) >= 2 else float("nan")
     return {"metrics": {"period": metric(measured, period, "s", TOLERANCE)},
-            "tip_amplitude_m": float(np.abs(y).max()),
+            "tip_speed_max_m_s": float(np.abs(y).max()),
             "run": run_summary(solver, time.perf_counter() - wall0)}
