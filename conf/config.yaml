@@ -1,8 +1,11 @@
-# awjpipe: primary Hydra config. Pick a scene (and later a case and fidelity);
-# every scene reads its materials from conf/material and numerics from conf/sph.
+# awjpipe: primary Hydra config. Pick a scene, or a case of the paper's Table 3
+# (which selects the awj scene), and a fidelity; every scene reads its materials
+# from conf/material and its numerics from conf/sph.
 defaults:
   - sph: default
   - scene: water_hammer
+  - case: null
+  - fidelity: draft
   - _self_
 
 hydra:

@@ -11,5 +11,6 @@ eos:
   gamma0: 0.4934
   a: 0.0                   # volume correction, not given in the paper (LS-DYNA default)
 pressure_cutoff: -1.0e-5   # Pa: tension limit ("cut-off pressure 1e-5 Pa", sec. 2.2.3)
+density_floor: 1.0         # x rho0: water at the cut-off does not expand further (spray keeps rho0)
 density_diffusion: 0.1     # delta-SPH coefficient (Molteni & Colagrossi 2009)
 # Viscosity (1e-3 Pa s; the paper prints 1e3) is not modelled: Re ~ 6e4.

@@ -26,3 +26,4 @@ jh2:
   fs: 0.0                  # failure option: <0 tensile, >0 plastic strain, 0 none
   efmin: 1.0e-9            # floor of the fracture strain
 artificial_stress: 0.3     # Gray-Monaghan-Swift epsilon
+density_floor: 0.8         # x rho0: fully damaged fragments stop expanding here

@@ -25,6 +25,7 @@ def run_scene(cfg: dict, outdir) -> dict:
     name = cfg["scene"]["name"]
     if name not in SCENES:
         raise ConfigError(f"scene.name: allowed {sorted(SCENES)}, got {name!r}")
+    (outdir / "last_good_state.h5").unlink(missing_ok=True)  # from an earlier failed run
     t0 = time.perf_counter()
     result = SCENES[name](cfg, outdir)
     result.update(scene=name, code_version=__version__,

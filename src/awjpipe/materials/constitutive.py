@@ -1,6 +1,11 @@
 """Per-particle constitutive update: pressure and sound speed from the EOS, then the
 strength model's correction of the trial deviatoric stress.
 
+A material's `density_floor` (fraction of rho0) stops a particle that carries no
+tension (water under its cut-off, fully damaged ceramic) from expanding without
+bound: spray and fragments keep a finite volume, so their neighbours' SPH sums
+stay meaningful.
+
 One jitted loop serves every material; the codes in the material table pick the
 EOS (linear, Mie-Grueneisen, polynomial) and strength (none, elastic, elastic-
 perfectly-plastic, JH-2). Fluids keep s = 0 and skip everything deviatoric.
@@ -41,6 +46,8 @@ def update_state(table, mat, rho, e, s, damage, dp, eps_p, eps_rate, p, c, commi
     """Pressure, sound speed and returned deviatoric stress for every particle."""
     for i in prange(rho.shape[0]):
         prm = table[mat[i]]
+        if rho[i] < prm[P.RHO_FLOOR]:
+            rho[i] = prm[P.RHO_FLOOR]
         mu = rho[i] / prm[P.RHO0] - 1.0
         pe, cb = eos_pressure_and_bulk_speed(prm, mu, e[i])
         strength_kind = prm[P.STRENGTH]

@@ -18,7 +18,8 @@ _EOS_KEYS = {
 _JH2_KEYS = {"A", "B", "C", "M", "N", "HEL", "PHEL", "D1", "D2", "T",
              "beta", "sfmax", "epsi", "fs", "efmin"}
 _TOP_KEYS = {"density", "shear_modulus", "eos", "strength", "yield_stress", "jh2",
-             "pressure_cutoff", "density_diffusion", "artificial_stress", "description"}
+             "pressure_cutoff", "density_floor", "density_diffusion", "artificial_stress",
+             "description"}
 
 
 class MaterialConsistencyWarning(UserWarning):
@@ -59,6 +60,7 @@ def material_from_config(name: str, cfg, prefix: str | None = None) -> Material:
     row[P.P_MIN] = number(cfg, "pressure_cutoff", pre, high=0, default=-math.inf,
                             infinite=True)
     row[P.DIFFUSION] = number(cfg, "density_diffusion", pre, low=0, high=1, default=0)
+    row[P.RHO_FLOOR] = rho0 * number(cfg, "density_floor", pre, low=0, high=1, default=0)
     row[P.ART_STRESS] = number(cfg, "artificial_stress", pre, low=0, high=1, default=0)
 
     eos = dict(cfg.get("eos") or {})

@@ -56,8 +56,8 @@ class CellGrid:
         if not radius > 0:
             raise ValueError(f"neighbour radius must be > 0, got {radius}")
         dim = x.shape[1]
-        lo = x.min(axis=0)
-        hi = x.max(axis=0)
+        lo = x.min(axis=0) if len(x) else np.zeros(dim)
+        hi = x.max(axis=0) if len(x) else np.zeros(dim)
         self.origin = np.zeros(3)
         self.origin[:dim] = lo
         self.inv_cell = 1.0 / radius

@@ -52,6 +52,15 @@ class Particles:
         joined.pid = np.arange(joined.n, dtype=np.int64)
         return joined
 
+    def subset(self, mask):
+        """The particles where mask is true (ids kept)."""
+        return Particles(**{f.name: getattr(self, f.name)[mask] for f in fields(self)})
+
+    def extend(self, other):
+        """This set followed by `other` (ids kept: the caller keeps them unique)."""
+        return Particles(**{f.name: np.concatenate([getattr(self, f.name), getattr(other, f.name)])
+                            for f in fields(self)})
+
     @property
     def n(self) -> int:
         return self.x.shape[0]

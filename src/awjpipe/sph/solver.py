@@ -120,6 +120,7 @@ class Solver:
         self.on_failure = on_failure
         self.t = 0.0
         self.steps = 0
+        self.particle_steps = 0
         # heat booked from the artificial viscosity and the artificial stress [J] (J/m in 2D)
         self.viscous_dissipation = 0.0
         self.artificial_stress_work = 0.0
@@ -153,6 +154,22 @@ class Solver:
         self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width)
         self._width = self.nbr.shape[1]
         self._x_at_build = pt.x.copy()
+
+    def add(self, new):
+        """Insert particles (e.g. from an inlet); their pressure and sound speed are set."""
+        update_state(self.table, new.mat, new.rho, new.e, new.s, new.damage, new.dp,
+                     new.eps_p, new.eps_rate, new.p, new.c, False)
+        self.particles = self.particles.extend(new)
+        self._alloc(self.particles.n)
+        self._build_neighbours()
+
+    def remove(self, mask):
+        """Take out the particles where mask is true and return them."""
+        gone = self.particles.subset(mask)
+        self.particles = self.particles.subset(~mask)
+        self._alloc(self.particles.n)
+        self._build_neighbours()
+        return gone
 
     def _neighbours_stale(self):
         moved = np.sqrt(((self.particles.x - self._x_at_build) ** 2).sum(axis=1)).max()
@@ -206,6 +223,7 @@ class Solver:
                        pt.mat[bad])
         self.t += dt
         self.steps += 1
+        self.particle_steps += pt.n
         self.dt_history.append(dt)
         return dt
 

@@ -1,0 +1,9 @@
+# The paper's full 3D block (2000 x 2000 x 500 um); hours on a laptop.
+name: paper
+dim: 3
+dx: 10.0e-6
+duration: 4.0e-6
+block_width: 2000.0e-6
+block_depth: 500.0e-6
+wall_layers: 3
+outflow_margin: 5

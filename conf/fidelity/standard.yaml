@@ -1,0 +1,9 @@
+# Recommended for results: 2D plane strain, twice the draft resolution.
+name: standard
+dim: 2
+dx: 5.0e-6
+duration: 4.0e-6
+block_width: 800.0e-6
+block_depth: 150.0e-6
+wall_layers: 3
+outflow_margin: 5

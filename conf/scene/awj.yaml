@@ -1,0 +1,25 @@
+# Abrasive water jet on a ZrO2 coating (paper sec. 2.2). Resolution, block size and
+# simulated duration come from the fidelity group; the case group sets the point of
+# Table 3 (angle, concentration, snapshot times).
+defaults:
+  - /material@materials.water: water
+  - /material@materials.abrasive: abrasive
+  - /material@materials.zro2: zro2
+  - _self_
+name: awj
+angle: 90.0                # deg, between jet axis and top surface (90 = normal)
+concentration: 0.01        # NUMBER fraction abrasive / (abrasive + water), drawn per particle
+speed: 300.0               # m/s, jet speed at the inlet
+nozzle_diameter: 200.0e-6  # m
+standoff: 60.0e-6          # m, inlet plane to impact point along the jet axis
+abrasive_size: 1           # abrasive diameter in particle spacings (1 = one particle)
+seed: 1                    # abrasive placement; same seed, same run, bit for bit
+snapshots: [0.5, 1.0]      # fractions of fidelity.duration at which particles.h5 is written
+materials:
+  abrasive:
+    # A grain of one particle has no resolved shape: it carries pressure (its own
+    # Mie-Grueneisen EOS, 3.4x water's density) but no deviatoric stress, and no
+    # tension against the water around it.
+    strength: none
+    pressure_cutoff: 0.0
+    density_floor: 1.0

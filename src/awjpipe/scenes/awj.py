@@ -1,0 +1,199 @@
+"""The abrasive-water-jet scene (paper sec. 2.2): a jet of water and abrasive
+particles at incidence angle alpha eroding a ZrO2 coating block.
+
+Geometry (the last axis points up; the top surface is at height 0):
+- coating block of `fidelity.block_width` (x, and y in 3D) by `fidelity.block_depth`,
+  its bottom and side faces clamped by `wall_layers` of fixed ZrO2 particles, top free;
+- jet inlet (scenes/inlet.py) `scene.standoff` upstream of the impact point at the
+  origin; outflow (scenes/outflow.py) at a box `outflow_margin` spacings beyond the
+  block and above the inlet.
+The simulated duration is `fidelity.duration`: the paper's 7-28 ms are millions of
+steps, so it is explicit configuration, recorded in run.json, and the scaling
+stage maps it to experiment time. Snapshots are taken at `scene.snapshots`
+(fractions of the duration).
+"""
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+from awjpipe.config.checks import ConfigError, choice, number
+from awjpipe.io.atomic import write_json
+from awjpipe.io.progress import Progress
+from awjpipe.io.snapshots import SnapshotWriter
+from awjpipe.scenes.common import layers, make_solver, materials, run_summary, scene_keys
+from awjpipe.scenes.geometry import lattice
+from awjpipe.scenes.inlet import JetInlet
+from awjpipe.scenes.outflow import Outflow
+from awjpipe.sph.particles import Particles
+from awjpipe.sph.solver import SimulationError
+
+KEYS = {"angle", "concentration", "speed", "nozzle_diameter", "standoff", "abrasive_size",
+        "seed", "snapshots"}
+FIDELITY_KEYS = {"name", "dim", "dx", "duration", "block_width", "block_depth", "wall_layers",
+                 "outflow_margin", "outflow_every"}
+MATERIALS = ["water", "abrasive", "zro2"]
+WATER, ABRASIVE, COATING = range(3)
+
+
+def read_config(cfg):
+    """Validated AWJ settings (one-line errors naming the key)."""
+    scene, fid = cfg["scene"], dict(cfg.get("fidelity") or {})
+    scene_keys(scene, KEYS)
+    unknown = sorted(set(fid) - FIDELITY_KEYS)
+    if unknown:
+        raise ConfigError(f"fidelity.{unknown[0]}: unknown key; allowed: {sorted(FIDELITY_KEYS)}")
+    s = {
+        "angle": number(scene, "angle", "scene", low=0, high=90, low_open=True),
+        "concentration": number(scene, "concentration", "scene", low=0, high=1),
+        "speed": number(scene, "speed", "scene", low=0, high=2000, low_open=True),
+        "nozzle_diameter": number(scene, "nozzle_diameter", "scene", low=0, low_open=True),
+        "standoff": number(scene, "standoff", "scene", low=0, low_open=True),
+        "seed": int(number(scene, "seed", "scene", low=0, high=2**63 - 1)),
+        "dim": int(choice(fid, "dim", "fidelity", {2, 3})),
+        "dx": number(fid, "dx", "fidelity", low=0, low_open=True),
+        "duration": number(fid, "duration", "fidelity", low=0, low_open=True),
+        "block_width": number(fid, "block_width", "fidelity", low=0, low_open=True),
+        "block_depth": number(fid, "block_depth", "fidelity", low=0, low_open=True),
+        "wall_layers": layers(fid, "wall_layers") if "wall_layers" in fid else 3,
+        "outflow_margin": number(fid, "outflow_margin", "fidelity", low=1, default=5),
+        "outflow_every": int(number(fid, "outflow_every", "fidelity", low=1, default=10)),
+    }
+    if number(scene, "abrasive_size", "scene", low=1, high=1, default=1) != 1:
+        raise ConfigError("scene.abrasive_size: allowed [1, 1] (one particle per abrasive; "
+                          "clusters are not implemented yet)")
+    for key in ("nozzle_diameter", "block_depth"):
+        if s[key] / s["dx"] < 3:
+            where = "scene" if key == "nozzle_diameter" else "fidelity"
+            raise ConfigError(f"fidelity.dx: allowed (0, {s[key] / 3:.4g}] m for at least 3 "
+                              f"particle layers across {where}.{key}, got {s['dx']:g}")
+    if s["block_width"] < s["nozzle_diameter"]:
+        raise ConfigError(f"fidelity.block_width: allowed [{s['nozzle_diameter']:g}, inf) m "
+                          f"(at least the nozzle), got {s['block_width']:g}")
+    fractions = list(scene.get("snapshots") or [])
+    if not fractions or any(not (0.0 < float(f) <= 1.0) for f in fractions):
+        raise ConfigError(f"scene.snapshots: allowed non-empty list of fractions of the "
+                          f"duration in (0, 1], got {fractions!r}")
+    s["snapshot_times"] = sorted(float(f) * s["duration"] for f in fractions)
+    return s
+
+
+def build_coating(s, coating):
+    """Coating block with clamped bottom and sides (kinematic wall particles)."""
+    dim, dx, wl = s["dim"], s["dx"], s["wall_layers"]
+    half = 0.5 * s["block_width"]
+    lo = [-half - wl * dx] * (dim - 1) + [-s["block_depth"] - wl * dx]
+    hi = [half + wl * dx] * (dim - 1) + [0.0]
+    x = lattice(lo, hi, dx)
+    inside = np.all(np.abs(x[:, :-1]) < half, axis=1) & (x[:, -1] > -s["block_depth"])
+    rho = coating.density
+    return Particles.create(x, np.zeros_like(x), rho * dx**dim, rho, COATING, kinematic=~inside)
+
+
+def intact_surface_penetrations(particles, dx):
+    """Water/abrasive particles more than one spacing below the local top of the
+    intact coating (D < 1), counted in horizontal bins of width dx."""
+    p = particles
+    coat = (p.mat == COATING) & (p.damage < 1.0)
+    jet = p.mat != COATING
+    if not coat.any() or not jet.any():
+        return 0
+    keys_c = np.floor(p.x[coat, :-1] / dx).astype(np.int64)
+    keys_j = np.floor(p.x[jet, :-1] / dx).astype(np.int64)
+    top = {}
+    for key, z in zip(map(tuple, keys_c), p.x[coat, -1]):
+        top[key] = max(top.get(key, -math.inf), z)
+    bottom = min(p.x[coat, -1])
+    count = 0
+    for key, z in zip(map(tuple, keys_j), p.x[jet, -1]):
+        if key in top and bottom < z < top[key] - dx:
+            count += 1
+    return count
+
+
+def run(cfg, outdir):
+    s = read_config(cfg)
+    outdir = Path(outdir)
+    mats = materials(cfg["scene"], MATERIALS)
+    dim, dx = s["dim"], s["dx"]
+    coating = build_coating(s, mats[COATING])
+    inlet = JetInlet(dim=dim, dx=dx, speed=s["speed"], diameter=s["nozzle_diameter"],
+                     angle_deg=s["angle"], standoff=s["standoff"],
+                     concentration=s["concentration"], seed=s["seed"],
+                     water=(WATER, mats[WATER].density),
+                     abrasive=(ABRASIVE, mats[ABRASIVE].density), first_pid=coating.n)
+    margin = s["outflow_margin"] * dx
+    half = 0.5 * s["block_width"] + s["wall_layers"] * dx + margin
+    top = float(inlet.centre[-1] + np.abs(inlet.cross_section[:, -1]).max()) + margin
+    bottom = -s["block_depth"] - s["wall_layers"] * dx - margin
+    outflow = Outflow([-half] * (dim - 1) + [bottom], [half] * (dim - 1) + [top],
+                      [m.name for m in mats])
+    solver = make_solver(cfg, coating, mats, dx, outdir)
+    coating_mass0 = float(coating.mass[coating.mat == COATING].sum())
+    writer = SnapshotWriter(outdir / "particles.h5", mats,
+                            attrs={"simulated_duration_s": s["duration"], "dim": dim})
+    progress = Progress(s["duration"], label=f"awj {s['angle']:g} deg")
+    penetration = 0
+
+    def step_hook(sv):
+        new = inlet.emit(sv.t)
+        if new is not None:
+            sv.add(new)
+        if sv.steps % s["outflow_every"] == 0:
+            outflow.apply(sv)
+        progress.update(sv.t, sv.steps)
+
+    wall0 = time.perf_counter()
+    try:
+        step_hook(solver)   # the first layer leaves the nozzle at t = 0
+        for t_snap in s["snapshot_times"]:
+            solver.run_until(t_snap, step_hook)
+            outflow.apply(solver)
+            writer.write(solver.particles, solver.t)
+            penetration = max(penetration, intact_surface_penetrations(solver.particles, dx))
+    except SimulationError:
+        writer.abort()
+        raise
+    finally:
+        progress.close()
+    writer.close()
+    wall = time.perf_counter() - wall0
+    report = run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall)
+    write_json(outdir / "run.json", report)
+    return {"metrics": {}, "run": report}
+
+
+def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall):
+    p = solver.particles
+    in_domain = {m.name: float(p.mass[p.mat == k].sum()) for k, m in enumerate(solver.materials)}
+    booked_in = {"water": inlet.mass_in["water"], "abrasive": inlet.mass_in["abrasive"],
+                 "zro2": coating_mass0}
+    total_in = sum(booked_in.values())
+    balance = abs(total_in - sum(in_domain.values()) - sum(outflow.mass_out.values())) / total_in
+    kinetic, internal = solver.kinetic_energy(), solver.internal_energy()
+    energy_error = ((kinetic + internal + outflow.energy_out - inlet.energy_in)
+                    / max(inlet.energy_in, 1e-300))
+    summary = run_summary(solver, wall)
+    summary.update({
+        "particle_steps_per_s": solver.particle_steps / wall if wall > 0 else 0.0,
+        "simulated_duration_s": s["duration"],
+        "seed": s["seed"], "angle_deg": s["angle"], "concentration": s["concentration"],
+        "dim": s["dim"], "dx_m": s["dx"],
+        "mass_in_kg": booked_in, "mass_in_domain_kg": in_domain,
+        "mass_out_kg": dict(outflow.mass_out), "mass_balance_rel_error": balance,
+        "eroded_coating_mass_kg": outflow.mass_out["zro2"],
+        "count_in": dict(inlet.count_in), "count_out": dict(outflow.count_out),
+        "removed_by_reason": {"outflow": sum(outflow.count_out.values())},
+        "outflow_history": outflow.history,
+        "energy_J": {"kinetic": kinetic, "internal": internal, "inflow": inlet.energy_in,
+                     "outflow": outflow.energy_out,
+                     "viscous_dissipation": solver.viscous_dissipation,
+                     "artificial_stress_work": solver.artificial_stress_work,
+                     "closure_rel_error": energy_error,
+                     "units": "J per metre of depth in 2D, J in 3D"},
+        "penetration_count": penetration,
+        "snapshot_times_s": s["snapshot_times"],
+    })
+    return summary

@@ -1,0 +1,81 @@
+"""Jet inlet: emits layers of particles across a nozzle at the jet speed, with
+abrasive particles seeded by a random draw.
+
+The jet axis meets the coating's top surface at the origin at incidence angle
+alpha from the surface (90 deg = normal). For alpha < 90 deg the jet arrives from
+the +x side and runs toward -x (as in the paper's figures):
+  direction = (-cos alpha, [0,] -sin alpha), the last axis pointing up.
+The inlet plane sits `standoff` upstream of the impact point. A layer of spacing
+dx leaves every dx / speed, so the mass flux is rho v A (A = nozzle width per unit
+depth in 2D, pi d^2/4 in 3D, to lattice resolution).
+
+Abrasive concentration is a NUMBER fraction: each emitted particle is, independently,
+an abrasive particle with probability `concentration` (abrasive/(abrasive + water)),
+drawn from numpy's PCG64 seeded by `seed`, so a run is reproducible bit for bit.
+An abrasive particle has the volume of one particle (diameter ~ dx).
+"""
+
+import math
+
+import numpy as np
+
+from awjpipe.sph.particles import Particles
+
+
+class JetInlet:
+    def __init__(self, *, dim, dx, speed, diameter, angle_deg, standoff, concentration, seed,
+                 water, abrasive, first_pid):
+        a = math.radians(angle_deg)
+        up = dim - 1
+        self.direction = np.zeros(dim)
+        self.direction[0] = -math.cos(a)
+        self.direction[up] = -math.sin(a)
+        normal = np.zeros(dim)  # in the plane of the jet axis, perpendicular to it
+        normal[0] = -math.sin(a)
+        normal[up] = math.cos(a)
+        self.centre = -standoff * self.direction
+        m = max(int(round(diameter / dx)), 1)
+        offsets = (np.arange(m) + 0.5) * dx - 0.5 * m * dx
+        if dim == 2:
+            self.cross_section = offsets[:, None] * normal[None, :]
+        else:
+            side = np.zeros(3)
+            side[1] = 1.0
+            u, w = np.meshgrid(offsets, offsets, indexing="ij")
+            keep = u**2 + w**2 < (0.5 * diameter) ** 2
+            self.cross_section = (u[keep, None] * normal[None, :] + w[keep, None] * side[None, :])
+        self.dim, self.dx, self.speed = dim, dx, speed
+        self.area = diameter if dim == 2 else math.pi * diameter**2 / 4.0
+        self.concentration = concentration
+        self.water, self.abrasive = water, abrasive   # (material index, density)
+        self.rng = np.random.default_rng(seed)
+        self.next_time = 0.0
+        self.next_pid = first_pid
+        self.mass_in = {"water": 0.0, "abrasive": 0.0}
+        self.count_in = {"water": 0, "abrasive": 0}
+        self.energy_in = 0.0
+
+    def emit(self, t):
+        """Particles for every layer due by time t [s] (None when none is due), each
+        already advanced by the distance it travelled since its emission time."""
+        shifts = []
+        while self.next_time <= t * (1.0 + 1e-12):
+            shifts.append(self.speed * (t - self.next_time))
+            self.next_time += self.dx / self.speed
+        if not shifts:
+            return None
+        pos = np.concatenate([self.centre + self.cross_section + s * self.direction
+                              for s in shifts])
+        n = len(pos)
+        is_abrasive = self.rng.random(n) < self.concentration
+        mat = np.where(is_abrasive, self.abrasive[0], self.water[0]).astype(np.int32)
+        rho = np.where(is_abrasive, self.abrasive[1], self.water[1])
+        mass = rho * self.dx**self.dim
+        new = Particles.create(pos, self.speed * self.direction, mass, rho, mat)
+        new.pid = np.arange(self.next_pid, self.next_pid + n, dtype=np.int64)
+        self.next_pid += n
+        for name, sel in (("water", ~is_abrasive), ("abrasive", is_abrasive)):
+            self.mass_in[name] += float(mass[sel].sum())
+            self.count_in[name] += int(sel.sum())
+        self.energy_in += 0.5 * float(mass.sum()) * self.speed**2
+        return new

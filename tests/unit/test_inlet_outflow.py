@@ -1,0 +1,98 @@
+"""Jet inlet (flux, direction, abrasive draw) and outflow booking."""
+
+import math
+
+import numpy as np
+import pytest
+
+from awjpipe.scenes.inlet import JetInlet
+from awjpipe.scenes.outflow import Outflow
+from awjpipe.scenes.geometry import lattice
+from awjpipe.sph.numerics import Numerics
+from awjpipe.sph.particles import Particles
+from awjpipe.sph.solver import Solver
+
+DX = 10e-6
+
+
+def make_inlet(dim=2, angle=30.0, concentration=0.01, seed=1):
+    return JetInlet(dim=dim, dx=DX, speed=300.0, diameter=200e-6, angle_deg=angle,
+                    standoff=60e-6, concentration=concentration, seed=seed,
+                    water=(0, 1000.0), abrasive=(1, 3420.0), first_pid=0)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_mass_flux_is_rho_v_a(dim):
+    inlet = make_inlet(dim, concentration=0.0)
+    t_end = 200 * DX / 300.0
+    mass = 0.0
+    for t in np.linspace(0.0, t_end, 357):
+        new = inlet.emit(t)
+        if new is not None:
+            mass += new.mass.sum()
+    layers = math.floor(t_end / (DX / 300.0) + 1e-9) + 1
+    flux = mass / (layers * DX / 300.0)
+    assert flux == pytest.approx(1000.0 * 300.0 * inlet.area, rel=0.01)
+
+
+@pytest.mark.parametrize("dim, angle", [(2, 30.0), (2, 90.0), (3, 45.0)])
+def test_emitted_velocity_angle_and_direction(dim, angle):
+    new = make_inlet(dim, angle).emit(0.0)
+    v = new.v[0]
+    assert np.linalg.norm(v) == pytest.approx(300.0, rel=1e-12)
+    assert math.degrees(math.atan2(-v[-1], -v[0])) == pytest.approx(angle, abs=1e-9)
+    assert v[-1] < 0.0                    # downward, onto the surface
+    if angle < 90.0:
+        assert v[0] < 0.0                 # arriving from +x, running toward -x
+        assert new.x[:, 0].mean() > 0.0
+    np.testing.assert_allclose(new.v, np.broadcast_to(v, new.v.shape))
+
+
+def test_layers_are_advanced_to_the_emission_time():
+    inlet = make_inlet(2, 90.0)
+    first = inlet.emit(0.0)
+    later = inlet.emit(2.5 * DX / 300.0)  # the layers due at 1 and 2 periods
+    assert later.n == 2 * first.n
+    heights = np.unique(np.round(later.x[:, -1] / DX, 6))
+    np.testing.assert_allclose(np.sort(heights) - first.x[0, -1] / DX, [-1.5, -0.5], atol=1e-9)
+
+
+def test_abrasive_fraction_within_binomial_bounds():
+    inlet = make_inlet(2, concentration=0.05, seed=3)
+    n = 0
+    abrasive = 0
+    for k in range(400):
+        new = inlet.emit(k * DX / 300.0)
+        n += new.n
+        abrasive += int((new.mat == 1).sum())
+    sigma = math.sqrt(n * 0.05 * 0.95)
+    assert abs(abrasive - 0.05 * n) < 4 * sigma
+    assert inlet.count_in["abrasive"] == abrasive
+    assert inlet.mass_in["abrasive"] == pytest.approx(abrasive * 3420.0 * DX**2)
+
+
+def test_same_seed_same_draw_other_seed_other_draw():
+    draws = [make_inlet(2, concentration=0.2, seed=s).emit(50 * DX / 300.0).mat
+             for s in (7, 7, 8)]
+    np.testing.assert_array_equal(draws[0], draws[1])
+    assert not np.array_equal(draws[0], draws[2])
+
+
+def test_outflow_books_every_particle_that_leaves(material):
+    water = material("water")
+    x = lattice([0.0, 0.0], [10 * DX, 10 * DX], DX)
+    v = np.zeros_like(x)
+    v[:, 0] = 200.0
+    pt = Particles.create(x, v, 1000.0 * DX**2, 1000.0, 0)
+    solver = Solver(pt, [water], DX, Numerics())
+    box = Outflow([-DX, -DX], [12 * DX, 11 * DX], ["water"])
+    m0 = pt.mass.sum()
+    for _ in range(100):
+        solver.step()
+        box.apply(solver)
+    p = solver.particles
+    assert box.count_out["water"] > 0
+    assert box.count_out["water"] + p.n == 100
+    assert abs(box.mass_out["water"] + p.mass.sum() - m0) <= 1e-12 * m0
+    assert box.history and box.history[-1][1] == box.mass_out["water"]
+    assert np.all((p.x >= box.lo) & (p.x <= box.hi))
