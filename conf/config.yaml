@@ -6,6 +6,7 @@ defaults:
   - scene: water_hammer
   - case: null
   - fidelity: draft
+  - analysis: default
   - _self_
 
 hydra:

@@ -7,7 +7,7 @@ case:
 scene:
   angle: 30.0
   concentration: 0.01
-  snapshots: [1.0]
+  snapshots: [0.5, 1.0]     # the erosion rate is the slope over the second half
 hydra:
   sweeper:
     params:

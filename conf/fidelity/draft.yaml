@@ -1,4 +1,7 @@
 # Fast look (under a minute per case on 2 cores): 2D plane strain, coarse, short.
+defaults:
+  - schema
+  - _self_
 name: draft
 dim: 2
 dx: 10.0e-6                # m, particle spacing (20 across the nozzle)

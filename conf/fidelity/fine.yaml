@@ -1,4 +1,7 @@
 # Convergence reference: 2D plane strain at 2.5 um.
+defaults:
+  - schema
+  - _self_
 name: fine
 dim: 2
 dx: 2.5e-6

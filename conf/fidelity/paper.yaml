@@ -1,4 +1,7 @@
 # The paper's full 3D block (2000 x 2000 x 500 um); hours on a laptop.
+defaults:
+  - schema
+  - _self_
 name: paper
 dim: 3
 dx: 10.0e-6

@@ -1,4 +1,7 @@
 # Recommended for results: 2D plane strain, twice the draft resolution.
+defaults:
+  - schema
+  - _self_
 name: standard
 dim: 2
 dx: 5.0e-6

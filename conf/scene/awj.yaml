@@ -2,6 +2,7 @@
 # simulated duration come from the fidelity group; the case group sets the point of
 # Table 3 (angle, concentration, snapshot times).
 defaults:
+  - awj_schema
   - /material@materials.water: water
   - /material@materials.abrasive: abrasive
   - /material@materials.zro2: zro2

@@ -105,12 +105,20 @@ def test_case_a_and_3d_complete(compose, tmp_path):
     ("scene.snapshots=[0.5,1.5]", "scene.snapshots"),
     ("scene.snapshots=[]", "scene.snapshots"),
     ("fidelity.dim=4", "fidelity.dim"),
-    ("+fidelity.resolution=3", "fidelity.resolution"),
+    ("+fidelity.resolution=3", "fidelity.resolution"),   # '+' adds past the schema
 ])
 def test_bad_awj_config_names_the_key(compose, tmp_path, override, key):
     with pytest.raises(ConfigError, match=f"^{key}:"):
         run_scene(compose(["case=B", override]), tmp_path)
     assert not (tmp_path / "particles.h5").exists() and not (tmp_path / "run.json").exists()
+
+
+@pytest.mark.parametrize("override", ["scene.angel=30",
+                                      "fidelity.dx=fine", "fidelity.dim=2.5"])
+def test_wrong_key_or_type_is_a_typed_hydra_error(compose, override):
+    key = override.lstrip("+").split("=")[0]
+    with pytest.raises(Exception, match=key.replace(".", r"\.")):
+        compose(["case=B", override])
 
 
 def _cli(*args, timeout=600):

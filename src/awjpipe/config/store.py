@@ -1,10 +1,46 @@
-"""Structured-config schemas registered with Hydra's ConfigStore (typed errors for a
-wrong key or type in the groups that have a fixed shape)."""
+"""Structured-config schemas registered with Hydra's ConfigStore: a wrong key or a
+value of the wrong type in these groups is refused by Hydra itself, before any
+range check in the stage code."""
+
+from dataclasses import dataclass, field
+from typing import Any, Dict, List
 
 from hydra.core.config_store import ConfigStore
 
 from awjpipe.sph.numerics import Numerics
 
 
+@dataclass
+class FidelitySchema:
+    """Resolution choices of the AWJ scene (conf/fidelity/*.yaml)."""
+    name: str = "draft"
+    dim: int = 2
+    dx: float = 10.0e-6            # m
+    duration: float = 2.0e-6       # s, simulated
+    block_width: float = 800.0e-6  # m
+    block_depth: float = 150.0e-6  # m
+    wall_layers: int = 3
+    outflow_margin: float = 5.0    # particle spacings
+    outflow_every: int = 10        # steps between outflow checks
+
+
+@dataclass
+class AWJSceneSchema:
+    """The abrasive-water-jet scene (conf/scene/awj.yaml)."""
+    name: str = "awj"
+    angle: float = 90.0            # deg from the surface
+    concentration: float = 0.01    # number fraction
+    speed: float = 300.0           # m/s
+    nozzle_diameter: float = 200.0e-6
+    standoff: float = 60.0e-6      # m
+    abrasive_size: int = 1         # particle spacings
+    seed: int = 1
+    snapshots: List[float] = field(default_factory=lambda: [0.5, 1.0])
+    materials: Dict[str, Any] = field(default_factory=dict)
+
+
 def register_schemas():
-    ConfigStore.instance().store(group="sph", name="schema", node=Numerics)
+    store = ConfigStore.instance()
+    store.store(group="sph", name="schema", node=Numerics)
+    store.store(group="fidelity", name="schema", node=FidelitySchema)
+    store.store(group="scene", name="awj_schema", node=AWJSceneSchema)

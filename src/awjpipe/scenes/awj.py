@@ -160,12 +160,13 @@ def run(cfg, outdir):
         progress.close()
     writer.close()
     wall = time.perf_counter() - wall0
-    report = run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall)
+    report = run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall,
+                        cfg.get("case"))
     write_json(outdir / "run.json", report)
     return {"metrics": {}, "run": report}
 
 
-def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall):
+def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_case):
     p = solver.particles
     in_domain = {m.name: float(p.mass[p.mat == k].sum()) for k, m in enumerate(solver.materials)}
     booked_in = {"water": inlet.mass_in["water"], "abrasive": inlet.mass_in["abrasive"],
@@ -194,6 +195,11 @@ def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall):
                      "closure_rel_error": energy_error,
                      "units": "J per metre of depth in 2D, J in 3D"},
         "penetration_count": penetration,
+        "case": (cfg_case or {}).get("name", "none"),
+        "block_width_m": s["block_width"], "block_depth_m": s["block_depth"],
+        "nozzle_diameter_m": s["nozzle_diameter"], "speed_m_s": s["speed"],
+        "coating_density_kg_m3": solver.materials[COATING].density,
+        "coating_particle_mass": solver.materials[COATING].density * s["dx"] ** s["dim"],
         "snapshot_times_s": s["snapshot_times"],
     })
     return summary

@@ -1,0 +1,236 @@
+"""Analysis stages, each a pure function of (analysis config, input files) to output
+files, written atomically after every input has been checked:
+
+- `profiles_stage`: one AWJ run (particles.h5, run.json) -> profiles.nc + profiles.csv:
+  pit profiles and metrics per snapshot for both erosion criteria, at simulation
+  and at experiment scale (time factor = experiment time / simulated time, per
+  snapshot; horizontal length factor from config);
+- `erosion_fit_stage`: several runs' profiles.nc -> erosion_fit.nc + erosion_fit.csv:
+  erosion rate per run (slope of eroded mass over the rate window), ensembles over
+  seeds (mean, standard deviation), the Zeng-Kim fit of C over the angles, and the
+  2nd-order fit of depth against V_z.
+
+2D runs give rates per metre of depth [kg/(m s)]; they are multiplied by the nozzle
+diameter (the jet's extent across the section) to compare with the model's kg/s.
+"""
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from awjpipe import __version__
+from awjpipe.analysis.fits import depth_vs_vertical_velocity
+from awjpipe.analysis.profiles import Snapshot, extract
+from awjpipe.analysis.zeng_kim import fit_efficiency, model_from_config
+from awjpipe.config.checks import ConfigError, number
+from awjpipe.io.atomic import atomic_path
+
+SNAPSHOT_FIELDS = ("position", "material", "damage", "density")
+CRITERIA = ("paper", "physical")
+METRICS = {  # name: (units, long name)
+    "max_depth": ("m", "maximum pit depth"),
+    "width": ("m", "pit width where the depth exceeds the threshold"),
+    "x_deepest": ("m", "x of the deepest point (jet arrives from +x)"),
+    "eroded_area_left": ("m^2", "eroded cross-section left of the jet axis (x < 0)"),
+    "eroded_area_right": ("m^2", "eroded cross-section right of the jet axis (x > 0)"),
+    "right_left_ratio": ("1", "eroded cross-section right / left"),
+    "eroded_mass": ("kg/m in 2D, kg in 3D", "eroded coating mass, outflow included"),
+}
+
+
+class InputError(ValueError):
+    """An input file lacks what a stage needs."""
+
+
+def analysis_settings(cfg):
+    a = dict(cfg)
+    pre = "analysis"
+    out = {"threshold": number(a, "depth_threshold", pre, low=0, low_open=True),
+           "density_tolerance": number(a, "density_tolerance", pre, low=0, high=1),
+           "disagreement_limit": number(a, "disagreement_limit", pre, low=0, low_open=True),
+           "length_factor": number(a, "length_factor", pre, low=0, low_open=True),
+           "experiment_time_min": dict(a.get("experiment_time_min") or {}),
+           "rate_window": [float(w) for w in a.get("rate_window", [0.5, 1.0])],
+           "zeng_kim": model_from_config(a.get("zeng_kim"))}
+    lo, hi = out["rate_window"]
+    if not 0.0 <= lo < hi <= 1.0:
+        raise ConfigError(f"analysis.rate_window: allowed 0 <= start < end <= 1, got "
+                          f"{out['rate_window']}")
+    for case, times in out["experiment_time_min"].items():
+        if any(not float(t) > 0 for t in times):
+            raise ConfigError(f"analysis.experiment_time_min.{case}: allowed values > 0, got "
+                              f"{list(times)}")
+    return out
+
+
+def read_snapshots(h5_path):
+    path = Path(h5_path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such snapshot file")
+    snaps = []
+    with h5py.File(path, "r") as f:
+        dim = int(f.attrs.get("dim", 2))
+        names = sorted(k for k in f if k.startswith("snapshot_"))
+        if not names:
+            raise InputError(f"{path}: holds no snapshot_* group")
+        for name in names:
+            missing = [k for k in SNAPSHOT_FIELDS if k not in f[name]]
+            if missing:
+                raise InputError(f"{path}: {name} lacks {', '.join(missing)}")
+            g = f[name]
+            snaps.append(Snapshot(g["position"][...], g["material"][...], g["damage"][...],
+                                  g["density"][...], float(g.attrs["time"]), dim))
+    return snaps
+
+
+def _outflow_coating_mass(run, t):
+    """Coating mass that had left through the outflow by time t (booked in run.json)."""
+    before = [row[3] for row in run["outflow_history"] if row[0] <= t * (1 + 1e-12)]
+    return before[-1] if before else 0.0
+
+
+def profiles_stage(run_dir, analysis_cfg, out_dir=None):
+    """profiles.nc and profiles.csv for one run directory; returns the dataset."""
+    run_dir = Path(run_dir)
+    out_dir = Path(out_dir or run_dir)
+    st = analysis_settings(analysis_cfg)
+    run_json = run_dir / "run.json"
+    if not run_json.is_file():
+        raise InputError(f"{run_json}: missing")
+    run = json.loads(run_json.read_text())
+    snaps = read_snapshots(run_dir / "particles.h5")
+    exp_min = st["experiment_time_min"].get(run.get("case", "none"))
+    if exp_min is None or len(exp_min) != len(snaps):
+        raise ConfigError(f"analysis.experiment_time_min.{run.get('case', 'none')}: needs one "
+                          f"time per snapshot ({len(snaps)}), got {exp_min}")
+    dx = run["dx_m"]
+    rows, heights = [], {c: [] for c in CRITERIA}
+    for snap in snaps:
+        res, x, _ = extract(snap, run["coating_density_kg_m3"], dx, run["block_width_m"],
+                            run["block_depth_m"], st["threshold"], st["density_tolerance"],
+                            run["coating_particle_mass"])
+        out = _outflow_coating_mass(run, snap.time)
+        row = {"time": snap.time}
+        for c in CRITERIA:
+            heights[c].append(res[c]["height"])
+            for key in METRICS:
+                if key != "eroded_mass":
+                    row[f"{key}_{c}"] = res[c][key]
+            row[f"eroded_mass_{c}"] = res[c]["eroded_mass_in_domain"] + out
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    t_sim = table["time"].to_numpy()
+    t_exp = np.asarray(exp_min, float) * 60.0
+    ds = xr.Dataset(coords={
+        "time": ("snapshot", t_sim, {"units": "s", "long_name": "simulated time"}),
+        "time_experiment": ("snapshot", t_exp, {"units": "s",
+                                                "long_name": "experiment time it stands for"}),
+        "x": ("x", x, {"units": "m", "long_name": "x at simulation scale (jet from +x)"}),
+        "x_experiment": ("x", x * st["length_factor"],
+                         {"units": "m", "long_name": "x at experiment scale"})})
+    ds["time_factor"] = ("snapshot", t_exp / t_sim,
+                         {"units": "1", "long_name": "experiment time / simulated time"})
+    for c in CRITERIA:
+        ds[f"height_{c}"] = (("snapshot", "x"), np.array(heights[c]),
+                             {"units": "m", "long_name": f"coating surface height ({c} criterion)"})
+        for key, (units, long_name) in METRICS.items():
+            ds[f"{key}_{c}"] = ("snapshot", table[f"{key}_{c}"].to_numpy(),
+                                {"units": units, "long_name": f"{long_name} ({c} criterion)"})
+        ds[f"width_{c}_experiment"] = ("snapshot", table[f"width_{c}"].to_numpy()
+                                       * st["length_factor"],
+                                       {"units": "m", "long_name": f"pit width at experiment "
+                                        f"scale ({c} criterion)"})
+    m_p, m_f = ds["eroded_mass_paper"].values, ds["eroded_mass_physical"].values
+    disagree = np.abs(m_p - m_f) > st["disagreement_limit"] * np.maximum(np.maximum(m_p, m_f),
+                                                                         1e-300)
+    ds["criteria_disagree"] = ("snapshot", disagree.astype(np.int8),
+                               {"units": "1", "long_name": "eroded masses of the two criteria "
+                                f"differ by more than {st['disagreement_limit']:.0%}"})
+    ds.attrs.update(code_version=__version__, run_dir=str(run_dir),
+                    case=run.get("case", "none"), angle_deg=run["angle_deg"],
+                    concentration=run["concentration"], seed=run["seed"], dim=run["dim"],
+                    dx_m=dx, depth_threshold_m=st["threshold"],
+                    length_factor=st["length_factor"], speed_m_s=run["speed_m_s"],
+                    nozzle_diameter_m=run["nozzle_diameter_m"],
+                    simulated_duration_s=run["simulated_duration_s"],
+                    analysis_config=json.dumps(dict(analysis_cfg), default=str))
+    _write(ds, table.assign(time_experiment=t_exp, criteria_disagree=disagree),
+           out_dir / "profiles.nc", out_dir / "profiles.csv")
+    return ds
+
+
+def erosion_rate(ds, window, criterion="physical"):
+    """Slope [kg/(m s) in 2D] of eroded mass over the window (fractions of the run)."""
+    t = ds["time"].values
+    m = ds[f"eroded_mass_{criterion}"].values
+    duration = ds.attrs["simulated_duration_s"]
+    t_all = np.concatenate([[0.0], t])
+    m_all = np.concatenate([[0.0], m])
+    sel = (t_all >= window[0] * duration * (1 - 1e-9)) & (t_all <= window[1] * duration * (1 + 1e-9))
+    if sel.sum() < 2:
+        raise InputError(f"{ds.attrs['run_dir']}: fewer than 2 snapshots in the rate window "
+                         f"{window} of the run")
+    return float(np.polyfit(t_all[sel], m_all[sel], 1)[0])
+
+
+def erosion_fit_stage(profile_paths, analysis_cfg, out_dir):
+    """erosion_fit.nc and erosion_fit.csv from the profiles of several runs."""
+    st = analysis_settings(analysis_cfg)
+    rows = []
+    for path in profile_paths:
+        path = Path(path)
+        if not path.is_file():
+            raise InputError(f"{path}: missing")
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            rate = erosion_rate(ds, st["rate_window"])
+            scale = ds.attrs["nozzle_diameter_m"] if ds.attrs["dim"] == 2 else 1.0
+            rows.append({"angle_deg": float(ds.attrs["angle_deg"]), "seed": int(ds.attrs["seed"]),
+                         "concentration": float(ds.attrs["concentration"]),
+                         "speed_m_s": float(ds.attrs["speed_m_s"]),
+                         "rate_kg_s": rate * scale,
+                         "max_depth_m": float(ds["max_depth_physical"].values[-1]),
+                         "width_m": float(ds["width_physical"].values[-1])})
+    runs = pd.DataFrame(rows)
+    ens = runs.groupby("angle_deg").agg(
+        rate_mean=("rate_kg_s", "mean"), rate_std=("rate_kg_s", "std"),
+        depth_mean=("max_depth_m", "mean"), depth_std=("max_depth_m", "std"),
+        width_mean=("width_m", "mean"), width_std=("width_m", "std"),
+        seeds=("seed", "count")).reset_index().fillna({"rate_std": 0.0, "depth_std": 0.0,
+                                                       "width_std": 0.0})
+    model = st["zeng_kim"]
+    C, r2, residuals = fit_efficiency(model, runs["angle_deg"], runs["rate_kg_s"])
+    angles = ens["angle_deg"].to_numpy()
+    ds = xr.Dataset(coords={"angle": ("angle", angles, {"units": "deg",
+                                                        "long_name": "incidence angle from the surface"})})
+    for key, units, long_name in (("rate", "kg/s", "simulated erosion rate"),
+                                  ("depth", "m", "final maximum pit depth"),
+                                  ("width", "m", "final pit width")):
+        ds[f"{key}_mean"] = ("angle", ens[f"{key}_mean"].to_numpy(),
+                             {"units": units, "long_name": f"{long_name}, mean over seeds"})
+        ds[f"{key}_std"] = ("angle", ens[f"{key}_std"].to_numpy(),
+                            {"units": units, "long_name": f"{long_name}, std over seeds"})
+    ds["rate_model"] = ("angle", model.rate(angles, C),
+                        {"units": "kg/s", "long_name": f"Zeng-Kim rate with fitted C "
+                         f"(beta reading: {model.beta})"})
+    ds["seeds"] = ("angle", ens["seeds"].to_numpy(), {"units": "1", "long_name": "runs averaged"})
+    ds.attrs.update(C_fitted=C, C_paper=0.0065, r_squared=r2, beta_reading=model.beta,
+                    residuals_kg_s=json.dumps(residuals.tolist()), code_version=__version__,
+                    analysis_config=json.dumps(dict(analysis_cfg), default=str))
+    if np.unique(angles).size >= 3:
+        coeffs, r2d, vz = depth_vs_vertical_velocity(float(runs["speed_m_s"].iloc[0]),
+                                                     runs["angle_deg"], runs["max_depth_m"])
+        ds.attrs.update(depth_fit_coefficients=json.dumps(coeffs.tolist()), depth_fit_r_squared=r2d)
+    ens = ens.assign(rate_model_kg_s=model.rate(angles, C), C_fitted=C, r_squared=r2)
+    _write(ds, ens, Path(out_dir) / "erosion_fit.nc", Path(out_dir) / "erosion_fit.csv")
+    return ds
+
+
+def _write(ds, table, nc_path, csv_path):
+    with atomic_path(nc_path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
+    with atomic_path(csv_path) as tmp:
+        table.to_csv(tmp, index=False)
