@@ -9,6 +9,7 @@ import h5py
 import numpy as np
 import pytest
 
+from awjpipe.analysis.stages import profiles_stage
 from awjpipe.cli import run_scene
 from awjpipe.config.checks import ConfigError
 from awjpipe.io.snapshots import check_xdmf
@@ -92,6 +93,8 @@ def test_case_a_and_3d_complete(compose, tmp_path):
     run = json.loads((tmp_path / "b" / "run.json").read_text())
     assert run["dim"] == 3 and run["mass_balance_rel_error"] <= 1e-12
     assert check_xdmf(tmp_path / "b" / "particles.xdmf") == []
+    ds = profiles_stage(tmp_path / "b", compose(["case=B"])["analysis"])
+    assert ds["top_view_depth"].dims == ("snapshot", "x", "y")
 
 
 @pytest.mark.parametrize("override, key", [

@@ -108,11 +108,12 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None):
         raise ConfigError(f"analysis.experiment_time_min.{run.get('case', 'none')}: needs one "
                           f"time per snapshot ({len(snaps)}), got {exp_min}")
     dx = run["dx_m"]
-    rows, heights = [], {c: [] for c in CRITERIA}
+    rows, heights, top_views = [], {c: [] for c in CRITERIA}, []
     for snap in snaps:
-        res, x, _ = extract(snap, run["coating_density_kg_m3"], dx, run["block_width_m"],
+        res, x, top_view = extract(snap, run["coating_density_kg_m3"], dx, run["block_width_m"],
                             run["block_depth_m"], st["threshold"], st["density_tolerance"],
                             run["coating_particle_mass"])
+        top_views.append(top_view)
         out = _outflow_coating_mass(run, snap.time)
         row = {"time": snap.time}
         for c in CRITERIA:
@@ -144,6 +145,11 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None):
                                        * st["length_factor"],
                                        {"units": "m", "long_name": f"pit width at experiment "
                                         f"scale ({c} criterion)"})
+    if run["dim"] == 3:
+        ds = ds.assign_coords(y=("y", x, {"units": "m", "long_name": "y at simulation scale"}))
+        ds["top_view_depth"] = (("snapshot", "x", "y"), np.array(top_views),
+                                {"units": "m", "long_name": "pit depth seen from above "
+                                 "(physical criterion)"})
     m_p, m_f = ds["eroded_mass_paper"].values, ds["eroded_mass_physical"].values
     disagree = np.abs(m_p - m_f) > st["disagreement_limit"] * np.maximum(np.maximum(m_p, m_f),
                                                                          1e-300)
