@@ -6,8 +6,8 @@ length_factor: 2.5           # horizontal simulation-to-experiment factor (paper
 # Experiment time [min] that each snapshot of a case stands for; the time factor is
 # experiment time / simulated time, computed per run (the paper's was 4.4e3: 20 ms ~ 88 s).
 experiment_time_min:
-  A: [0.733, 1.467]
-  B: [0.733, 1.467]
+  A: [0.367, 0.733, 1.1, 1.467]
+  B: [0.367, 0.733, 1.1, 1.467]
   C: [0.5, 1.0, 1.5, 2.0]
   none: [1.0]
 rate_window: [0.5, 1.0]      # fractions of the run over which the erosion-rate slope is taken

@@ -7,7 +7,7 @@ case:
 scene:
   angle: 30.0
   concentration: 0.01
-  snapshots: [0.5, 1.0]     # the erosion rate is the slope over the second half
+  snapshots: [0.25, 0.5, 0.75, 1.0]   # as case C, so the physically identical runs are one
 hydra:
   sweeper:
     params:

@@ -99,3 +99,21 @@ def erosion_fit_main(argv=None):
     except (ConfigError, InputError) as err:
         print(f"awjpipe-erosion-fit: {err}", file=sys.stderr)
         sys.exit(2)
+
+
+def simulate_main(argv=None):
+    """`awjpipe-simulate CONFIG.yaml OUT_DIR`: one run from a resolved config file."""
+    import argparse
+    ap = argparse.ArgumentParser(description=simulate_main.__doc__)
+    ap.add_argument("config")
+    ap.add_argument("out_dir")
+    args = ap.parse_args(argv)
+    cfg = OmegaConf.to_container(OmegaConf.load(args.config), resolve=True)
+    try:
+        run_scene(cfg, args.out_dir)
+    except ConfigError as err:
+        print(f"awjpipe-simulate: config error: {err}", file=sys.stderr)
+        sys.exit(2)
+    except SimulationError as err:
+        print(f"awjpipe-simulate: simulation stopped: {err}", file=sys.stderr)
+        sys.exit(3)

@@ -93,8 +93,9 @@ def _outflow_coating_mass(run, t):
     return before[-1] if before else 0.0
 
 
-def profiles_stage(run_dir, analysis_cfg, out_dir=None):
-    """profiles.nc and profiles.csv for one run directory; returns the dataset."""
+def profiles_stage(run_dir, analysis_cfg, out_dir=None, case=None):
+    """profiles.nc and profiles.csv for one run directory, with the experiment times
+    of `case` (default: the case the run was made for); returns the dataset."""
     run_dir = Path(run_dir)
     out_dir = Path(out_dir or run_dir)
     st = analysis_settings(analysis_cfg)
@@ -103,9 +104,10 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None):
         raise InputError(f"{run_json}: missing")
     run = json.loads(run_json.read_text())
     snaps = read_snapshots(run_dir / "particles.h5")
-    exp_min = st["experiment_time_min"].get(run.get("case", "none"))
+    case = case or run.get("case", "none")
+    exp_min = st["experiment_time_min"].get(case)
     if exp_min is None or len(exp_min) != len(snaps):
-        raise ConfigError(f"analysis.experiment_time_min.{run.get('case', 'none')}: needs one "
+        raise ConfigError(f"analysis.experiment_time_min.{case}: needs one "
                           f"time per snapshot ({len(snaps)}), got {exp_min}")
     dx = run["dx_m"]
     rows, heights, top_views = [], {c: [] for c in CRITERIA}, []
@@ -157,7 +159,7 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None):
                                {"units": "1", "long_name": "eroded masses of the two criteria "
                                 f"differ by more than {st['disagreement_limit']:.0%}"})
     ds.attrs.update(code_version=__version__, run_dir=str(run_dir),
-                    case=run.get("case", "none"), angle_deg=run["angle_deg"],
+                    case=case, angle_deg=run["angle_deg"],
                     concentration=run["concentration"], seed=run["seed"], dim=run["dim"],
                     dx_m=dx, depth_threshold_m=st["threshold"],
                     length_factor=st["length_factor"], speed_m_s=run["speed_m_s"],
@@ -167,6 +169,30 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None):
     _write(ds, table.assign(time_experiment=t_exp, criteria_disagree=disagree),
            out_dir / "profiles.nc", out_dir / "profiles.csv")
     return ds
+
+
+def case_stage(case, profile_paths, out_dir):
+    """scaled.nc (the case's runs side by side, both scales) and summary.csv."""
+    sets = []
+    for path in profile_paths:
+        if not Path(path).is_file():
+            raise InputError(f"{path}: missing")
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            sets.append(ds.load())
+    runs = xr.concat(sets, dim="run", combine_attrs="drop_conflicts")
+    for key, units in (("angle_deg", "deg"), ("concentration", "1"), ("seed", "1")):
+        runs.coords[key.split("_")[0]] = ("run", [d.attrs[key] for d in sets],
+                                          {"units": units, "long_name": key.replace("_", " ")})
+    runs.attrs.update(case=case, code_version=__version__)
+    last = runs.isel(snapshot=-1)
+    table = pd.DataFrame({"angle_deg": runs["angle"].values,
+                          "concentration": runs["concentration"].values,
+                          "seed": runs["seed"].values,
+                          **{f"{k}_{c}": last[f"{k}_{c}"].values for c in CRITERIA
+                             for k in METRICS},
+                          "time_factor": last["time_factor"].values})
+    _write(runs, table, Path(out_dir) / "scaled.nc", Path(out_dir) / "summary.csv")
+    return runs
 
 
 def erosion_rate(ds, window, criterion="physical"):

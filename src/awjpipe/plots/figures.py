@@ -1,0 +1,127 @@
+"""One function per figure of the report. Every axis names its quantity, unit and
+scale (simulation or experiment); ensembles show their spread."""
+
+import json
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+
+UM = 1e6
+
+
+def _open(path):
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return ds.load()
+
+
+def _jet_arrow(ax, angle_deg):
+    a = np.radians(angle_deg)
+    ax.annotate("", xy=(0.5, 0.95), xytext=(0.5 + 0.12 * np.cos(a), 0.95 + 0.12 * np.sin(a)),
+                xycoords="axes fraction", arrowprops={"arrowstyle": "->", "color": "k"})
+    ax.text(0.52 + 0.12 * np.cos(a), 0.93, "jet", transform=ax.transAxes, fontsize=8)
+
+
+def _profile_axes(ax, title):
+    ax.set_xlabel("x at experiment scale [µm] (x sim x length factor)")
+    ax.set_ylabel("surface height, simulation scale [µm]")
+    ax.set_title(title)
+    ax.axhline(0.0, color="0.7", lw=0.8)
+    ax.legend(fontsize=8)
+
+
+LABELS = {"deg": lambda v: f"{v:g}°", "percent": lambda v: f"{100 * v:g} % abrasive"}
+
+
+def profiles_by(scaled_nc, out, by, label, title, criterion="physical"):
+    """Final-snapshot profiles of a case, one line per value of `by` (mean over seeds);
+    `label` names a formatter in LABELS."""
+    label = LABELS[label]
+    ds = _open(scaled_nc)
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for value in np.unique(ds[by].values):
+        sel = ds.isel(run=np.nonzero(ds[by].values == value)[0], snapshot=-1)
+        h = sel[f"height_{criterion}"]
+        mean = h.mean("run")
+        ax.plot(ds["x_experiment"] * UM, mean * UM, label=label(value))
+        if sel.sizes["run"] > 1:
+            ax.fill_between(ds["x_experiment"] * UM, (mean - h.std("run")) * UM,
+                            (mean + h.std("run")) * UM, alpha=0.2)
+    _jet_arrow(ax, float(ds["angle"].values.min()))
+    _profile_axes(ax, title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def profiles_in_time(scaled_nc, out, criterion="physical"):
+    """Case C: the profile at each snapshot with its deepest point marked."""
+    ds = _open(scaled_nc).isel(run=0)
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for k in range(ds.sizes["snapshot"]):
+        snap = ds.isel(snapshot=k)
+        t_min = float(snap["time_experiment"]) / 60.0
+        line, = ax.plot(ds["x_experiment"] * UM, snap[f"height_{criterion}"] * UM,
+                        label=f"{t_min:.2f} min (sim {float(snap['time']) * 1e6:.2f} µs)")
+        ax.plot(float(snap[f"x_deepest_{criterion}"]) * ds.attrs.get("length_factor", 1) * UM,
+                -float(snap[f"max_depth_{criterion}"]) * UM, "v", color=line.get_color())
+    _jet_arrow(ax, float(ds["angle"]))
+    _profile_axes(ax, "Pit profiles in time, 30°, 1 % (case C); v = deepest point")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def depth_vs_vz(fit_nc, out):
+    ds = _open(fit_nc)
+    vz = 300.0 * np.sin(np.radians(ds["angle"].values))
+    fig, ax = plt.subplots(figsize=(4.5, 3.5))
+    ax.errorbar(vz, ds["depth_mean"] * UM, yerr=ds["depth_std"] * UM, fmt="o", label="SPH")
+    if "depth_fit_coefficients" in ds.attrs:
+        c = json.loads(ds.attrs["depth_fit_coefficients"])
+        grid = np.linspace(vz.min(), vz.max(), 100)
+        ax.plot(grid, (c[0] + c[1] * grid + c[2] * grid**2) * UM,
+                label=f"2nd-order fit, R² = {ds.attrs['depth_fit_r_squared']:.3f}")
+    ax.set_xlabel("vertical velocity component V_z = v sin α [m/s]")
+    ax.set_ylabel("max pit depth, simulation scale [µm]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def erosion_rate_vs_angle(fit_nc, out):
+    ds = _open(fit_nc)
+    fig, ax = plt.subplots(figsize=(4.5, 3.5))
+    ax.errorbar(ds["angle"], ds["rate_mean"], yerr=ds["rate_std"], fmt="o",
+                label="SPH (2D rate x nozzle diameter)")
+    ax.plot(ds["angle"], ds["rate_model"], "-",
+            label=f"Zeng-Kim, C = {ds.attrs['C_fitted']:.3g} (paper 0.0065), "
+                  f"β: {ds.attrs['beta_reading']}")
+    ax.set_xlabel("incidence angle α from the surface [deg]")
+    ax.set_ylabel("erosion rate, simulation time [kg/s]")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def verification_summary(metrics_paths, out):
+    names, errors, passed = [], [], []
+    for path in metrics_paths:
+        data = json.loads(open(path).read())
+        for key, m in data["metrics"].items():
+            if "rel_error" in m:
+                names.append(f"{data['scene']}: {key}")
+                errors.append(max(m["rel_error"], 1e-16))
+                passed.append(m["passed"])
+    fig, ax = plt.subplots(figsize=(6, 0.35 * len(names) + 1.2))
+    ax.barh(names, errors, color=["tab:green" if p else "tab:red" for p in passed])
+    ax.set_xscale("log")
+    ax.set_xlabel("relative error against the closed form [-] (green: within tolerance)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)

@@ -1,0 +1,84 @@
+"""The whole DAG at the test fidelity, the report, the default dry-run plan, and
+what touching one case's config reruns."""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+FIGURES = ["profiles_by_angle", "depth_vs_vz", "profiles_by_concentration", "profiles_in_time",
+           "erosion_rate_vs_angle", "verification_summary"]
+
+
+def snakemake(*args, timeout=600):
+    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=REPO,
+                          capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc.stdout + proc.stderr
+
+
+def planned_jobs(text):
+    """{rule: count} from the job-stats table of a dry run."""
+    jobs = {}
+    block = text.split("Job stats:")[-1]
+    for line in block.splitlines():
+        m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if m and m.group(1) != "total":
+            jobs[m.group(1)] = int(m.group(2))
+    return jobs
+
+
+@pytest.fixture(scope="module")
+def pipeline(tmp_path_factory):
+    out = tmp_path_factory.mktemp("pipe") / "results"
+    cfg = ["--config", "fidelity=test", "verification=jh2_point", f"out={out}"]
+    snakemake("all", "--cores", "2", *cfg)
+    return out, cfg
+
+
+def test_whole_dag_produces_figures_and_claims(pipeline):
+    out, _ = pipeline
+    for name in FIGURES:
+        assert (out / "test" / "figures" / f"{name}.png").stat().st_size > 1000
+    claims = pd.read_csv(out / "test" / "report" / "claims.csv")
+    assert len(claims) == 9
+    assert set(claims["verdict"]) <= {"holds", "does not hold", "not evaluated"}
+    assert claims["measured"].str.len().min() > 0
+
+
+def test_report_is_generated(pipeline, tmp_path):
+    _, cfg = pipeline
+    report = tmp_path / "report.html"
+    snakemake("all", "--cores", "1", *cfg, "--report", str(report))
+    assert report.stat().st_size > 10_000
+
+
+def test_editing_one_case_reruns_only_its_chain(pipeline):
+    """An edit that leaves the physics alone (a comment) reruns case A's analysis and
+    the figures that use it; the shared simulations stay. (Snakemake compares
+    checksums, so a bare `touch` reruns nothing at all.)"""
+    _, cfg = pipeline
+    assert planned_jobs(snakemake("all", "-n", *cfg)) == {}
+    case_a = REPO / "conf" / "case" / "A.yaml"
+    original, stat = case_a.read_bytes(), case_a.stat()
+    try:
+        case_a.write_bytes(original + b"# edited by test_snakemake\n")
+        jobs = planned_jobs(snakemake("all", "-n", *cfg))
+    finally:
+        case_a.write_bytes(original)
+        os.utime(case_a, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+    assert jobs == {"profiles": 2, "scale": 1, "claims": 1, "profiles_by_concentration": 1,
+                    "all": 1}
+
+
+def test_default_dry_run_lists_every_target(tmp_path):
+    text = snakemake("all", "-n", "--config", f"out={tmp_path}")
+    jobs = planned_jobs(text)
+    assert jobs["simulate"] == 5 and jobs["verify"] == 5 and jobs["setup"] == 5
+    for name in FIGURES:
+        assert f"standard/figures/{name}.png" in text

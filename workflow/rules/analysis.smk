@@ -1,0 +1,69 @@
+rule profiles:
+    input:
+        run=f"{OUT}/runs/{{run}}/run.json",
+        particles=f"{OUT}/runs/{{run}}/particles.h5",
+        case="conf/case/{case}.yaml",
+        analysis="conf/analysis/default.yaml",
+        code=ANALYSIS_CODE,
+    output:
+        f"{OUT}/cases/{{case}}/runs/{{run}}/profiles.nc",
+        f"{OUT}/cases/{{case}}/runs/{{run}}/profiles.csv",
+    params:
+        analysis=ANALYSIS,
+    log:
+        f"{OUT}/logs/profiles/{{case}}_{{run}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/profiles.py"
+
+
+rule scale:
+    input:
+        profiles=lambda w: case_profiles(w.case),
+        code=ANALYSIS_CODE,
+    output:
+        f"{OUT}/cases/{{case}}/scaled.nc",
+        f"{OUT}/cases/{{case}}/summary.csv",
+    log:
+        f"{OUT}/logs/scale/{{case}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/scale.py"
+
+
+rule erosion_fit:
+    input:
+        profiles=case_profiles("B"),
+        analysis="conf/analysis/default.yaml",
+        code=ANALYSIS_CODE,
+    output:
+        f"{OUT}/analysis/erosion_fit.nc",
+        f"{OUT}/analysis/erosion_fit.csv",
+    params:
+        analysis=ANALYSIS,
+    log:
+        f"{OUT}/logs/erosion_fit.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/erosion_fit.py"
+
+
+rule claims:
+    input:
+        a=f"{OUT}/cases/A/scaled.nc",
+        b=f"{OUT}/cases/B/scaled.nc",
+        c=f"{OUT}/cases/C/scaled.nc",
+        fit=f"{OUT}/analysis/erosion_fit.nc",
+        code="src/awjpipe/analysis/claims.py",
+    output:
+        csv=f"{OUT}/report/claims.csv",
+        rst=f"{OUT}/report/claims.rst",
+    log:
+        f"{OUT}/logs/claims.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/claims.py"

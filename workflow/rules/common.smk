@@ -1,0 +1,19 @@
+# Paths and code dependencies shared by the rules.
+import glob
+import json
+
+SIM_CODE = sorted(glob.glob("src/awjpipe/sph/*.py") + glob.glob("src/awjpipe/materials/*.py")
+                  + glob.glob("src/awjpipe/scenes/*.py") + glob.glob("src/awjpipe/io/*.py"))
+ANALYSIS_CODE = [f"src/awjpipe/analysis/{m}.py" for m in ("profiles", "stages", "zeng_kim", "fits")]
+PLOT_CODE = ["src/awjpipe/plots/figures.py"]
+FIGURE_NAMES = ["profiles_by_angle", "depth_vs_vz", "profiles_by_concentration",
+                "profiles_in_time", "erosion_rate_vs_angle", "verification_summary"]
+FIGURES = [f"{OUT}/figures/{name}.png" for name in FIGURE_NAMES]
+
+
+def case_runs(case):
+    return sorted({run for run, _ in PLAN["cases"][case]})
+
+
+def case_profiles(case):
+    return [f"{OUT}/cases/{case}/runs/{run}/profiles.nc" for run in case_runs(case)]

@@ -1,0 +1,106 @@
+rule profiles_by_angle:
+    input:
+        data=f"{OUT}/cases/B/scaled.nc",
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/profiles_by_angle.png", caption="../report/profiles_by_angle.rst",
+               category="Figures"),
+    params:
+        figure="profiles_by",
+        args={"by": "angle", "label": "deg", "title": "Pit cross-sections by incidence angle, 1 % abrasive (case B)"},
+    log:
+        f"{OUT}/logs/figures/profiles_by_angle.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule profiles_by_concentration:
+    input:
+        data=f"{OUT}/cases/A/scaled.nc",
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/profiles_by_concentration.png", caption="../report/profiles_by_concentration.rst",
+               category="Figures"),
+    params:
+        figure="profiles_by",
+        args={"by": "concentration", "label": "percent", "title": "Pit cross-sections by abrasive concentration, 30 deg (case A)"},
+    log:
+        f"{OUT}/logs/figures/profiles_by_concentration.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule profiles_in_time:
+    input:
+        data=f"{OUT}/cases/C/scaled.nc",
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/profiles_in_time.png", caption="../report/profiles_in_time.rst",
+               category="Figures"),
+    params:
+        figure="profiles_in_time",
+        args={},
+    log:
+        f"{OUT}/logs/figures/profiles_in_time.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule depth_vs_vz:
+    input:
+        data=f"{OUT}/analysis/erosion_fit.nc",
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/depth_vs_vz.png", caption="../report/depth_vs_vz.rst",
+               category="Figures"),
+    params:
+        figure="depth_vs_vz",
+        args={},
+    log:
+        f"{OUT}/logs/figures/depth_vs_vz.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule erosion_rate_vs_angle:
+    input:
+        data=f"{OUT}/analysis/erosion_fit.nc",
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/erosion_rate_vs_angle.png", caption="../report/erosion_rate_vs_angle.rst",
+               category="Figures"),
+    params:
+        figure="erosion_rate_vs_angle",
+        args={},
+    log:
+        f"{OUT}/logs/figures/erosion_rate_vs_angle.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule verification_summary:
+    input:
+        data=expand(f"{ROOT}/verification/{{scene}}/metrics.json", scene=SCENES),
+        code=PLOT_CODE,
+    output:
+        report(f"{OUT}/figures/verification_summary.png", caption="../report/verification_summary.rst",
+               category="Verification"),
+    params:
+        figure="verification_summary",
+        args={},
+    log:
+        f"{OUT}/logs/figures/verification_summary.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"

@@ -1,0 +1,51 @@
+rule setup:
+    output:
+        f"{OUT}/runs/{{run}}/config.yaml",
+    params:
+        # the resolved physics: a change reruns this run (Snakemake's params trigger)
+        resolved=lambda w: json.dumps(PLAN["runs"][w.run], sort_keys=True),
+    log:
+        f"{OUT}/logs/setup/{{run}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/setup.py"
+
+
+rule simulate:
+    input:
+        config=f"{OUT}/runs/{{run}}/config.yaml",
+        code=SIM_CODE,
+    output:
+        run=f"{OUT}/runs/{{run}}/run.json",
+        particles=f"{OUT}/runs/{{run}}/particles.h5",
+        xdmf=f"{OUT}/runs/{{run}}/particles.xdmf",
+    params:
+        outdir=lambda w: f"{OUT}/runs/{w.run}",
+    threads: 2
+    resources:
+        mem_mb=4000,
+    log:
+        f"{OUT}/logs/simulate/{{run}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    shell:
+        "NUMBA_NUM_THREADS={threads} awjpipe-simulate {input.config} {params.outdir} > {log} 2>&1"
+
+
+rule verify:
+    input:
+        code=SIM_CODE,
+        config="conf/scene/{scene}.yaml",
+    output:
+        f"{ROOT}/verification/{{scene}}/metrics.json",
+    params:
+        rundir=lambda w: f"{ROOT}/verification/{w.scene}",
+    log:
+        f"{ROOT}/logs/verify/{{scene}}.log",
+    threads: 2
+    conda:
+        "../envs/awjpipe.yaml"
+    shell:
+        "NUMBA_NUM_THREADS={threads} awjpipe-run scene={wildcards.scene} "
+        "hydra.run.dir={params.rundir} > {log} 2>&1"

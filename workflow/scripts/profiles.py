@@ -1,0 +1,8 @@
+"""profiles stage: one run's pit profiles for one case."""
+from pathlib import Path
+
+from awjpipe.analysis.stages import profiles_stage
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+profiles_stage(Path(sm.input.run).parent, sm.params.analysis, Path(sm.output[0]).parent,
+               sm.wildcards.case)
