@@ -59,7 +59,8 @@ rule claims:
         fit=f"{OUT}/analysis/erosion_fit.nc",
         code="src/awjpipe/analysis/claims.py",
     output:
-        csv=f"{OUT}/report/claims.csv",
+        csv=report(f"{OUT}/report/claims.csv", caption="../report/claims.rst",
+                   category="0. Paper conclusions"),
         rst=f"{OUT}/report/claims.rst",
     log:
         f"{OUT}/logs/claims.log",

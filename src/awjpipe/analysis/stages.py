@@ -249,6 +249,11 @@ def erosion_fit_stage(profile_paths, analysis_cfg, out_dir):
                         {"units": "kg/s", "long_name": f"Zeng-Kim rate with fitted C "
                          f"(beta reading: {model.beta})"})
     ds["seeds"] = ("angle", ens["seeds"].to_numpy(), {"units": "1", "long_name": "runs averaged"})
+    curve = np.linspace(1.0, 90.0, 90)
+    ds = ds.assign_coords(angle_curve=("angle_curve", curve, {"units": "deg",
+                                                              "long_name": "angle of the model curve"}))
+    ds["rate_model_curve"] = ("angle_curve", model.rate(curve, C),
+                              {"units": "kg/s", "long_name": "Zeng-Kim rate with fitted C"})
     ds.attrs.update(C_fitted=C, C_paper=0.0065, r_squared=r2, beta_reading=model.beta,
                     residuals_kg_s=json.dumps(residuals.tolist()), code_version=__version__,
                     analysis_config=json.dumps(dict(analysis_cfg), default=str))

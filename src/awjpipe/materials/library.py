@@ -32,10 +32,6 @@ class Material:
     row: np.ndarray          # float64[NPARAM], see params.py
 
     @property
-    def is_fluid(self) -> bool:
-        return self.row[P.STRENGTH] == P.STRENGTH_NONE
-
-    @property
     def has_damage(self) -> bool:
         return self.row[P.STRENGTH] == P.STRENGTH_JH2
 

@@ -98,7 +98,7 @@ def erosion_rate_vs_angle(fit_nc, out):
     fig, ax = plt.subplots(figsize=(4.5, 3.5))
     ax.errorbar(ds["angle"], ds["rate_mean"], yerr=ds["rate_std"], fmt="o",
                 label="SPH (2D rate x nozzle diameter)")
-    ax.plot(ds["angle"], ds["rate_model"], "-",
+    ax.plot(ds["angle_curve"], ds["rate_model_curve"], "-",
             label=f"Zeng-Kim, C = {ds.attrs['C_fitted']:.3g} (paper 0.0065), "
                   f"β: {ds.attrs['beta_reading']}")
     ax.set_xlabel("incidence angle α from the surface [deg]")
