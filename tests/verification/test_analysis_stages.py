@@ -33,7 +33,7 @@ def test_profiles_reopen_with_units_and_both_scales(short_runs):
             assert "units" in ds[name].attrs and "long_name" in ds[name].attrs, name
         np.testing.assert_allclose(ds["x_experiment"], 2.5 * ds["x"])
         np.testing.assert_allclose(ds["time_factor"], ds["time_experiment"] / ds["time"])
-        assert ds.sizes["snapshot"] == 2 and ds.attrs["code_version"]
+        assert ds.sizes["snapshot"] == 4 and ds.attrs["code_version"]
         assert set(ds.attrs) >= {"analysis_config", "angle_deg", "seed"}
     assert (runs[90.0] / "profiles.csv").read_text().startswith("time,")
 
