@@ -12,7 +12,10 @@ angle: 90.0                # deg, between jet axis and top surface (90 = normal)
 concentration: 0.01        # NUMBER fraction abrasive / (abrasive + water), drawn per particle
 speed: 300.0               # m/s, jet speed at the inlet
 nozzle_diameter: 200.0e-6  # m
-standoff: 60.0e-6          # m, inlet plane to impact point along the jet axis
+standoff: 400.0e-6         # m, inlet plane to impact point along the jet axis (2 nozzle
+                           # diameters: the inlet must lie outside the stagnation zone)
+prefill_gap: 20.0e-6       # m: at t = 0 the jet column already reaches this close to the
+                           # surface (null: it starts at the inlet and flies the standoff)
 abrasive_size: 1           # abrasive diameter in particle spacings (1 = one particle)
 seed: 1                    # abrasive placement; same seed, same run, bit for bit
 snapshots: [0.5, 1.0]      # fractions of fidelity.duration at which particles.h5 is written

@@ -52,6 +52,10 @@ def test_normal_impact_draft_is_sound(normal_draft):
             for field in ("position", "velocity", "density", "pressure"):
                 assert np.isfinite(f[name][field][...]).all()
     assert run["count_in"]["abrasive"] > 0 and run["count_in"]["water"] > 0
+    diag = run["diagnostics"]
+    assert 0.3 < diag["min_pair_distance_dx"] < 1.0
+    assert 1.0 <= diag["max_density_ratio"]["water"] < 1.5
+    assert diag["energy_error_history"] and abs(diag["energy_error_history"][-1][1]) < 0.05
 
 
 def _short(compose, tmp_path, *extra):

@@ -3,7 +3,7 @@ value of the wrong type in these groups is refused by Hydra itself, before any
 range check in the stage code."""
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 from hydra.core.config_store import ConfigStore
 
@@ -32,7 +32,8 @@ class AWJSceneSchema:
     concentration: float = 0.01    # number fraction
     speed: float = 300.0           # m/s
     nozzle_diameter: float = 200.0e-6
-    standoff: float = 60.0e-6      # m
+    standoff: float = 400.0e-6     # m
+    prefill_gap: Optional[float] = 20.0e-6  # m; None: the jet starts at the inlet
     abrasive_size: int = 1         # particle spacings
     seed: int = 1
     snapshots: List[float] = field(default_factory=lambda: [0.5, 1.0])

@@ -27,11 +27,12 @@ from awjpipe.scenes.common import layers, make_solver, materials, run_summary, s
 from awjpipe.scenes.geometry import lattice
 from awjpipe.scenes.inlet import JetInlet
 from awjpipe.scenes.outflow import Outflow
+from awjpipe.sph.neighbours import min_pair_distance
 from awjpipe.sph.particles import Particles
 from awjpipe.sph.solver import SimulationError
 
-KEYS = {"angle", "concentration", "speed", "nozzle_diameter", "standoff", "abrasive_size",
-        "seed", "snapshots"}
+KEYS = {"angle", "concentration", "speed", "nozzle_diameter", "standoff", "prefill_gap",
+        "abrasive_size", "seed", "snapshots"}
 FIDELITY_KEYS = {"name", "dim", "dx", "duration", "block_width", "block_depth", "wall_layers",
                  "outflow_margin", "outflow_every"}
 MATERIALS = ["water", "abrasive", "zro2"]
@@ -51,6 +52,8 @@ def read_config(cfg):
         "speed": number(scene, "speed", "scene", low=0, high=2000, low_open=True),
         "nozzle_diameter": number(scene, "nozzle_diameter", "scene", low=0, low_open=True),
         "standoff": number(scene, "standoff", "scene", low=0, low_open=True),
+        "prefill_gap": number(scene, "prefill_gap", "scene", low=0, default=-1.0)
+        if scene.get("prefill_gap") is not None else None,
         "seed": int(number(scene, "seed", "scene", low=0, high=2**63 - 1)),
         "dim": int(choice(fid, "dim", "fidelity", {2, 3})),
         "dx": number(fid, "dx", "fidelity", low=0, low_open=True),
@@ -123,7 +126,8 @@ def run(cfg, outdir):
                      angle_deg=s["angle"], standoff=s["standoff"],
                      concentration=s["concentration"], seed=s["seed"],
                      water=(WATER, mats[WATER].density),
-                     abrasive=(ABRASIVE, mats[ABRASIVE].density), first_pid=coating.n)
+                     abrasive=(ABRASIVE, mats[ABRASIVE].density), first_pid=coating.n,
+                     prefill_gap=s["prefill_gap"])
     margin = s["outflow_margin"] * dx
     half = 0.5 * s["block_width"] + s["wall_layers"] * dx + margin
     top = float(inlet.centre[-1] + np.abs(inlet.cross_section[:, -1]).max()) + margin
@@ -137,12 +141,15 @@ def run(cfg, outdir):
     progress = Progress(s["duration"], label=f"awj {s['angle']:g} deg")
     penetration = 0
 
+    diagnostics = Diagnostics(mats)
+
     def step_hook(sv):
-        new = inlet.emit(sv.t)
+        new = inlet.emit(sv.t, sv.particles.x)
         if new is not None:
             sv.add(new)
         if sv.steps % s["outflow_every"] == 0:
             outflow.apply(sv)
+            diagnostics.record(sv, inlet, outflow)
         progress.update(sv.t, sv.steps)
 
     wall0 = time.perf_counter()
@@ -162,8 +169,40 @@ def run(cfg, outdir):
     wall = time.perf_counter() - wall0
     report = run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall,
                         cfg.get("case"))
+    report["diagnostics"] = diagnostics.summary()
     write_json(outdir / "run.json", report)
     return {"metrics": {}, "run": report}
+
+
+class Diagnostics:
+    """What makes an instability visible, sampled at every outflow check: the minimum
+    pair distance [dx], the largest density ratio rho/rho0 of each material, and the
+    energy-closure error (KE + IE + outflow - inflow) / inflow over time."""
+
+    def __init__(self, mats):
+        self.names = [m.name for m in mats]
+        self.rho0 = np.array([m.density for m in mats])
+        self.min_pair_distance = math.inf
+        self.max_density_ratio = dict.fromkeys(self.names, 0.0)
+        self.energy_error = []   # [time, relative error]
+
+    def record(self, solver, inlet, outflow):
+        p = solver.particles
+        self.min_pair_distance = min(self.min_pair_distance,
+                                     min_pair_distance(p.x, solver.nbr, solver.nnb) / solver.dx)
+        ratio = p.rho / self.rho0[p.mat]
+        for k, name in enumerate(self.names):
+            if (p.mat == k).any():
+                self.max_density_ratio[name] = max(self.max_density_ratio[name],
+                                                   float(ratio[p.mat == k].max()))
+        if inlet.energy_in > 0:
+            total = solver.kinetic_energy() + solver.internal_energy() + outflow.energy_out
+            self.energy_error.append([solver.t, (total - inlet.energy_in) / inlet.energy_in])
+
+    def summary(self):
+        return {"min_pair_distance_dx": self.min_pair_distance,
+                "max_density_ratio": self.max_density_ratio,
+                "energy_error_history": self.energy_error[:: max(1, len(self.energy_error) // 200)]}
 
 
 def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_case):
@@ -186,6 +225,7 @@ def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_
         "mass_out_kg": dict(outflow.mass_out), "mass_balance_rel_error": balance,
         "eroded_coating_mass_kg": outflow.mass_out["zro2"],
         "count_in": dict(inlet.count_in), "count_out": dict(outflow.count_out),
+        "inlet_skipped_against_back_pressure": inlet.skipped,
         "removed_by_reason": {"outflow": sum(outflow.count_out.values())},
         "outflow_history": outflow.history,
         "energy_J": {"kinetic": kinetic, "internal": internal, "inflow": inlet.energy_in,

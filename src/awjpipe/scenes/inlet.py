@@ -7,7 +7,13 @@ the +x side and runs toward -x (as in the paper's figures):
   direction = (-cos alpha, [0,] -sin alpha), the last axis pointing up.
 The inlet plane sits `standoff` upstream of the impact point. A layer of spacing
 dx leaves every dx / speed, so the mass flux is rho v A (A = nozzle width per unit
-depth in 2D, pi d^2/4 in 3D, to lattice resolution).
+depth in 2D, pi d^2/4 in 3D, to lattice resolution) while the jet runs freely.
+When the impact's pressure wave slows the jet at the inlet, a new particle that
+would land closer than `min_gap` spacings to a particle already there is not
+emitted (emitting it regardless piled particles up to 0.004 dx apart): the inflow
+then falls, as a nozzle's does against back pressure, and the booked inflow says
+so. A rigid velocity inlet was tried and rejected: it reflects the water-hammer
+wave and does unbooked work many times the jet's kinetic energy.
 
 Abrasive concentration is a NUMBER fraction: each emitted particle is, independently,
 an abrasive particle with probability `concentration` (abrasive/(abrasive + water)),
@@ -24,7 +30,7 @@ from awjpipe.sph.particles import Particles
 
 class JetInlet:
     def __init__(self, *, dim, dx, speed, diameter, angle_deg, standoff, concentration, seed,
-                 water, abrasive, first_pid):
+                 water, abrasive, first_pid, min_gap=0.7, prefill_gap=None):
         a = math.radians(angle_deg)
         up = dim - 1
         self.direction = np.zeros(dim)
@@ -49,15 +55,21 @@ class JetInlet:
         self.concentration = concentration
         self.water, self.abrasive = water, abrasive   # (material index, density)
         self.rng = np.random.default_rng(seed)
-        self.next_time = 0.0
+        # A pre-filled column: layers "emitted" before t = 0 already run from the inlet
+        # to prefill_gap above the surface, so impact starts at once (no flight time).
+        fill = standoff - prefill_gap if prefill_gap is not None else 0.0
+        self.next_time = -max(fill, 0.0) / speed
         self.next_pid = first_pid
         self.mass_in = {"water": 0.0, "abrasive": 0.0}
         self.count_in = {"water": 0, "abrasive": 0}
         self.energy_in = 0.0
+        self.min_gap = min_gap * dx
+        self.skipped = 0
 
-    def emit(self, t):
+    def emit(self, t, existing=None):
         """Particles for every layer due by time t [s] (None when none is due), each
-        already advanced by the distance it travelled since its emission time."""
+        already advanced by the distance it travelled since its emission time; none
+        closer than min_gap to a position in `existing` (N, dim)."""
         shifts = []
         while self.next_time <= t * (1.0 + 1e-12):
             shifts.append(self.speed * (t - self.next_time))
@@ -66,7 +78,18 @@ class JetInlet:
             return None
         pos = np.concatenate([self.centre + self.cross_section + s * self.direction
                               for s in shifts])
+        n_due = len(pos)
+        if existing is not None and len(existing):
+            reach = np.abs(pos).max(axis=0) * 0 + self.min_gap + np.ptp(pos, axis=0) / 2
+            mid = 0.5 * (pos.max(axis=0) + pos.min(axis=0))
+            near = existing[np.all(np.abs(existing - mid) <= reach, axis=1)]
+            if len(near):
+                d2 = ((pos[:, None, :] - near[None, :, :]) ** 2).sum(axis=-1).min(axis=1)
+                pos = pos[d2 >= self.min_gap**2]
+        self.skipped += n_due - len(pos)
         n = len(pos)
+        if n == 0:
+            return None
         is_abrasive = self.rng.random(n) < self.concentration
         mat = np.where(is_abrasive, self.abrasive[0], self.water[0]).astype(np.int32)
         rho = np.where(is_abrasive, self.abrasive[1], self.water[1])
