@@ -10,7 +10,6 @@ cache-load) time is the first step in a fresh process, reported separately.
 """
 
 import argparse
-import json
 import math
 import statistics
 import time

@@ -63,6 +63,16 @@ def main():
     _main()
 
 
+def _stage(prog, call):
+    """Run an analysis stage; bad config or input ends in one line and exit code 2."""
+    from awjpipe.analysis.stages import InputError
+    try:
+        call()
+    except (ConfigError, InputError) as err:
+        print(f"{prog}: {err}", file=sys.stderr)
+        sys.exit(2)
+
+
 def _analysis_config(overrides):
     from awjpipe.config.compose import compose_config
     return compose_config(list(overrides))["analysis"]
@@ -72,33 +82,27 @@ def profiles_main(argv=None):
     """`awjpipe-profiles RUN_DIR [hydra overrides]`: profiles.nc and .csv of one run."""
     import argparse
 
-    from awjpipe.analysis.stages import InputError, profiles_stage
+    from awjpipe.analysis.stages import profiles_stage
     ap = argparse.ArgumentParser(description=profiles_main.__doc__)
     ap.add_argument("run_dir")
     ap.add_argument("overrides", nargs="*", help="e.g. analysis.depth_threshold=5e-6")
     args = ap.parse_args(argv)
-    try:
-        profiles_stage(args.run_dir, _analysis_config(args.overrides))
-    except (ConfigError, InputError) as err:
-        print(f"awjpipe-profiles: {err}", file=sys.stderr)
-        sys.exit(2)
+    _stage("awjpipe-profiles",
+           lambda: profiles_stage(args.run_dir, _analysis_config(args.overrides)))
 
 
 def erosion_fit_main(argv=None):
     """`awjpipe-erosion-fit OUT_DIR PROFILES.nc... [-- overrides]`: rate vs angle and fits."""
     import argparse
 
-    from awjpipe.analysis.stages import InputError, erosion_fit_stage
+    from awjpipe.analysis.stages import erosion_fit_stage
     ap = argparse.ArgumentParser(description=erosion_fit_main.__doc__)
     ap.add_argument("out_dir")
     ap.add_argument("profiles", nargs="+")
     ap.add_argument("--set", nargs="*", default=[], help="analysis overrides")
     args = ap.parse_args(argv)
-    try:
-        erosion_fit_stage(args.profiles, _analysis_config(args.set), args.out_dir)
-    except (ConfigError, InputError) as err:
-        print(f"awjpipe-erosion-fit: {err}", file=sys.stderr)
-        sys.exit(2)
+    _stage("awjpipe-erosion-fit",
+           lambda: erosion_fit_stage(args.profiles, _analysis_config(args.set), args.out_dir))
 
 
 def simulate_main(argv=None):

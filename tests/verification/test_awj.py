@@ -112,6 +112,7 @@ def test_case_a_and_3d_complete(compose, tmp_path):
     ("scene.snapshots=[0.5,1.5]", "scene.snapshots"),
     ("scene.snapshots=[]", "scene.snapshots"),
     ("fidelity.dim=4", "fidelity.dim"),
+    ("fidelity.wall_layers=2", "fidelity.wall_layers"),
     ("+fidelity.resolution=3", "fidelity.resolution"),   # '+' adds past the schema
 ])
 def test_bad_awj_config_names_the_key(compose, tmp_path, override, key):

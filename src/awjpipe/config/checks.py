@@ -32,6 +32,15 @@ def number(cfg, key, prefix, *, low=None, high=None, low_open=False, high_open=F
     return value
 
 
+def integer(cfg, key, prefix, *, low, high=None, default=None):
+    """Read cfg[key] as an integer inside [low, high]."""
+    value = number(cfg, key, prefix, low=low, high=high, default=default)
+    if value != int(value):
+        hi = "inf" if high is None else f"{high:g}"
+        raise ConfigError(f"{prefix}.{key}: allowed integers in [{low:g}, {hi}], got {value!r}")
+    return int(value)
+
+
 def choice(cfg, key, prefix, allowed, default=None):
     """Read cfg[key] as one of the allowed names."""
     name = f"{prefix}.{key}" if prefix else key

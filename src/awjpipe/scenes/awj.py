@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from awjpipe.config.checks import ConfigError, choice, number
+from awjpipe.config.checks import ConfigError, choice, integer, number
 from awjpipe.io.atomic import write_json
 from awjpipe.io.progress import Progress
 from awjpipe.io.snapshots import SnapshotWriter
@@ -54,15 +54,15 @@ def read_config(cfg):
         "standoff": number(scene, "standoff", "scene", low=0, low_open=True),
         "prefill_gap": number(scene, "prefill_gap", "scene", low=0, default=-1.0)
         if scene.get("prefill_gap") is not None else None,
-        "seed": int(number(scene, "seed", "scene", low=0, high=2**63 - 1)),
+        "seed": integer(scene, "seed", "scene", low=0, high=2**63 - 1),
         "dim": int(choice(fid, "dim", "fidelity", {2, 3})),
         "dx": number(fid, "dx", "fidelity", low=0, low_open=True),
         "duration": number(fid, "duration", "fidelity", low=0, low_open=True),
         "block_width": number(fid, "block_width", "fidelity", low=0, low_open=True),
         "block_depth": number(fid, "block_depth", "fidelity", low=0, low_open=True),
-        "wall_layers": layers(fid, "wall_layers") if "wall_layers" in fid else 3,
+        "wall_layers": layers(fid, "wall_layers", prefix="fidelity", default=3),
         "outflow_margin": number(fid, "outflow_margin", "fidelity", low=1, default=5),
-        "outflow_every": int(number(fid, "outflow_every", "fidelity", low=1, default=10)),
+        "outflow_every": integer(fid, "outflow_every", "fidelity", low=1, default=10),
     }
     if number(scene, "abrasive_size", "scene", low=1, high=1, default=1) != 1:
         raise ConfigError("scene.abrasive_size: allowed [1, 1] (one particle per abrasive; "

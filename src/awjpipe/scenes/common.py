@@ -4,7 +4,7 @@ failure hook, and closed-form metrics."""
 import math
 from pathlib import Path
 
-from awjpipe.config.checks import ConfigError, known_keys, number
+from awjpipe.config.checks import ConfigError, integer, known_keys
 from awjpipe.io.state import write_state
 from awjpipe.materials.library import material_from_config
 from awjpipe.sph.numerics import numerics_from_config
@@ -16,12 +16,9 @@ def scene_keys(scene, keys):
     known_keys(scene, set(keys) | {"name", "materials"}, "scene")
 
 
-def layers(scene, key, minimum=3):
+def layers(cfg, key, minimum=3, prefix="scene", default=None):
     """An integer count of particle layers, at least `minimum` (SPH needs >= 3)."""
-    value = number(scene, key, "scene", low=minimum)
-    if value != int(value):
-        raise ConfigError(f"scene.{key}: allowed integers >= {minimum}, got {value!r}")
-    return int(value)
+    return integer(cfg, key, prefix, low=minimum, default=default)
 
 
 def materials(scene, names):

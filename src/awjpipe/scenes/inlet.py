@@ -80,7 +80,7 @@ class JetInlet:
                               for s in shifts])
         n_due = len(pos)
         if existing is not None and len(existing):
-            reach = np.abs(pos).max(axis=0) * 0 + self.min_gap + np.ptp(pos, axis=0) / 2
+            reach = self.min_gap + np.ptp(pos, axis=0) / 2
             mid = 0.5 * (pos.max(axis=0) + pos.min(axis=0))
             near = existing[np.all(np.abs(existing - mid) <= reach, axis=1)]
             if len(near):

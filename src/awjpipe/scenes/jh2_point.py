@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from awjpipe.config.checks import ConfigError, number
+from awjpipe.config.checks import ConfigError, integer, number
 from awjpipe.materials import params as P
 from awjpipe.materials.constitutive import update_state
 from awjpipe.materials.elastic import equivalent_strain_rate, stress_rate, von_mises
@@ -80,10 +80,7 @@ def run(cfg, outdir):
     scene_keys(scene, KEYS)
     rate = number(scene, "strain_rate", "scene", low=0, low_open=True)
     strain = number(scene, "max_strain", "scene", low=0, high=0.5, low_open=True)
-    steps = number(scene, "steps", "scene", low=100, high=1e7)
-    if steps != int(steps):
-        raise ConfigError(f"scene.steps: allowed integers in [100, 1e7], got {steps!r}")
-    steps = int(steps)
+    steps = integer(scene, "steps", "scene", low=100, high=1e7)
     (zro2,) = materials(scene, ["zro2"])
     if not zro2.has_damage:
         raise ConfigError("scene.materials.zro2.strength: jh2_point needs 'jh2'")

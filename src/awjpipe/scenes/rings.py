@@ -16,7 +16,7 @@ import numpy as np
 
 from awjpipe.config.checks import ConfigError, number
 from awjpipe.materials import params as P
-from awjpipe.scenes.common import make_solver, materials, metric, run_summary, scene_keys
+from awjpipe.scenes.common import make_solver, materials, run_summary, scene_keys
 from awjpipe.scenes.geometry import annulus
 from awjpipe.sph.neighbours import cluster_labels, min_pair_distance
 from awjpipe.sph.particles import Particles

@@ -2,7 +2,7 @@
 
 from dataclasses import dataclass
 
-from awjpipe.config.checks import ConfigError, choice, known_keys, number
+from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
 from awjpipe.sph.kernels import KERNELS
 
 
@@ -36,20 +36,13 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
         dt_floor=number(cfg, "dt_floor", prefix, low=0, low_open=True, default=d.dt_floor),
         av_alpha=number(cfg, "av_alpha", prefix, low=0, high=10, default=d.av_alpha),
         av_beta=number(cfg, "av_beta", prefix, low=0, high=10, default=d.av_beta),
-        artificial_stress_exponent=_integer(cfg, "artificial_stress_exponent", prefix, 1, 8,
-                                            d.artificial_stress_exponent),
+        artificial_stress_exponent=integer(cfg, "artificial_stress_exponent", prefix, low=1,
+                                           high=8, default=d.artificial_stress_exponent),
         neighbour_skin=number(cfg, "neighbour_skin", prefix, low=0, high=1,
                               default=d.neighbour_skin),
         gradient_correction=_flag(cfg, "gradient_correction", prefix, d.gradient_correction),
-        threads=_integer(cfg, "threads", prefix, 0, 1024, d.threads),
+        threads=integer(cfg, "threads", prefix, low=0, high=1024, default=d.threads),
     )
-
-
-def _integer(cfg, key, prefix, low, high, default):
-    value = number(cfg, key, prefix, low=low, high=high, default=default)
-    if value != int(value):
-        raise ConfigError(f"{prefix}.{key}: allowed integers in [{low}, {high}], got {value!r}")
-    return int(value)
 
 
 def _flag(cfg, key, prefix, default):
