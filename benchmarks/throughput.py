@@ -6,7 +6,9 @@ integrator is a predictor-corrector; cell build and neighbour list included) and
 pair interactions/s (pairs inside the 2h support, per evaluation). Compile (or
 cache-load) time is the first step in a fresh process, reported separately.
 
-    python benchmarks/throughput.py [--sizes 1e4 1e5] [--repeats 5] [--out FILE]
+    python benchmarks/throughput.py [--sizes 1e4 1e5] [--repeats 5] [--corrected] [--out FILE]
+
+--corrected times the kernel-corrected formulation with hourglass damping (sph=corrected).
 """
 
 import argparse
@@ -47,11 +49,14 @@ def pairs_in_support(solver):
     return total
 
 
-def measure(dim, n_target, threads, repeats, steps):
+CORRECTED = {"gradient_correction": True, "hourglass": 1.0}   # conf/sph/corrected.yaml
+
+
+def measure(dim, n_target, threads, repeats, steps, options=None):
     numba.set_num_threads(threads)
     pt, mats = elastic_block(dim, n_target)
     t0 = time.perf_counter()
-    solver = Solver(pt, mats, DX, Numerics(threads=threads))
+    solver = Solver(pt, mats, DX, Numerics(threads=threads, **(options or {})))
     solver.step()
     first = time.perf_counter() - t0
     pairs = pairs_in_support(solver)
@@ -77,11 +82,13 @@ def main():
     ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--corrected", action="store_true")
     ap.add_argument("--out", default="results/benchmarks/throughput.json")
     args = ap.parse_args()
+    options = CORRECTED if args.corrected else {}
     t_compile = time.perf_counter()
-    measure(2, 400, 1, 1, 1)  # compile or load every kernel once
-    measure(3, 400, 1, 1, 1)
+    measure(2, 400, 1, 1, 1, options)  # compile or load every kernel once
+    measure(3, 400, 1, 1, 1, options)
     compile_s = time.perf_counter() - t_compile
     rows = []
     for dim in args.dims:
@@ -90,7 +97,7 @@ def main():
                 if threads > numba.config.NUMBA_NUM_THREADS:
                     continue
                 steps = max(2, int(2e6 / size / (10 if dim == 3 else 1)))
-                row = measure(dim, int(size), threads, args.repeats, steps)
+                row = measure(dim, int(size), threads, args.repeats, steps, options)
                 rows.append(row)
                 print(f"{dim}D n={row['particles']:>7d} threads={threads} "
                       f"nb={row['neighbours_in_support']:.1f} "
@@ -103,6 +110,7 @@ def main():
     from awjpipe.io.atomic import write_json
     write_json(Path(args.out), {"compile_or_cache_load_s": compile_s, "rows": rows,
                                 "numba_threads_available": numba.config.NUMBA_NUM_THREADS,
+                                "numerics": options or "default",
                                 "note": "medians of --repeats timed blocks"})
     return 0 if all(math.isfinite(r["particle_rhs_per_s"]) for r in rows) else 1
 

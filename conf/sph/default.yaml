@@ -13,4 +13,5 @@ av_beta: 2.0
 artificial_stress_exponent: 4   # integer n of f_ij^n (GMS 2001)
 neighbour_skin: 0.1        # fraction of the 2h support added to the search radius
 gradient_correction: false # Randles-Libersky correction of the solids' grad v (see README)
+hourglass: 0.0             # damping of solid velocity the gradient does not explain (see README)
 threads: 0                 # 0 = all cores

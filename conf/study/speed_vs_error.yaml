@@ -27,8 +27,9 @@ variants:
   duration_4us: {ladder: duration, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, fidelity.duration=4.0e-6]}
   # 2D plane strain vs 3D (at 20 um: 3D at 10 um takes about an hour here)
   3d_20um: {ladder: dimension, baseline: dx_20um, overrides: [fidelity.dx=20.0e-6, fidelity.dim=3]}
-  # kernel and time step (at 10 um)
+  # kernel, kernel correction (sph=corrected) and time step (at 10 um)
   wendland_c2: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.kernel=wendland_c2]}
+  corrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}
   cfl_0.15: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.15]}
   cfl_0.6: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.6]}
   # block trimming (at 10 um)

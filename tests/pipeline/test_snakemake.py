@@ -104,7 +104,7 @@ def test_speed_vs_error_study_table_and_figure(study):
 
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
-    assert jobs["study_run"] == 34 and jobs["study_point"] == 34 and jobs["study_table"] == 1
+    assert jobs["study_run"] == 36 and jobs["study_point"] == 36 and jobs["study_table"] == 1
 
 
 def replace_once(text, old, new):

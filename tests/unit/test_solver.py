@@ -41,13 +41,17 @@ def momentum(pt):
     return (pt.mass[:, None] * pt.v).sum(axis=0)
 
 
+CORRECTED = {"gradient_correction": True, "hourglass": 1.0}
+
+
 @pytest.mark.parametrize("dim", [2, 3])
-def test_linear_momentum_conserved(material, dim):
+@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+def test_linear_momentum_conserved(material, dim, options):
     pt, mats = closed_system(material, dim)
-    solver = Solver(pt, mats, DX, Numerics())
+    solver = Solver(pt, mats, DX, Numerics(**options))
     p0 = momentum(solver.particles)
     scale = float((solver.particles.mass * np.linalg.norm(solver.particles.v, axis=1)).sum())
-    steps = 1000 if dim == 2 else 200
+    steps = 1000 if dim == 2 else 250
     for _ in range(steps):
         solver.step()
     drift = np.abs(momentum(solver.particles) - p0).max() / scale
@@ -55,9 +59,10 @@ def test_linear_momentum_conserved(material, dim):
     assert solver.particles.damage.max() > 0.0   # the impact did reach the JH-2 branch
 
 
-def test_total_energy_conserved(material):
+@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+def test_total_energy_conserved(material, options):
     pt, mats = closed_system(material)
-    solver = Solver(pt, mats, DX, Numerics())
+    solver = Solver(pt, mats, DX, Numerics(**options))
     e0 = solver.kinetic_energy() + solver.internal_energy()
     for _ in range(300):
         solver.step()

@@ -7,6 +7,9 @@ import pytest
 
 from awjpipe.cli import run_scene
 
+# the kernel-corrected formulation with hourglass damping (README, "Numerics")
+CORRECTED = ["sph=corrected"]
+
 
 def _run(compose, tmp_path, overrides):
     result = run_scene(compose(overrides), tmp_path)
@@ -35,17 +38,27 @@ def test_elastic_bar_wave_speed(compose, tmp_path):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "known miss: period +24 % at 8 layers, +13.6 % at 16 (set by h / thickness: the free "
-    "surfaces); with sph.gradient_correction=true +16 % at 8, +11 % at 12, +8.8 % at 16 "
-    "layers, so 5 % needs about 30-40 layers, 10-20x this test's cost (README)"))
-def test_oscillating_plate_period(compose, tmp_path):
+    "known miss of the default numerics: +24 % at 8 layers, +13.6 % at 16 (free surfaces "
+    "and zero-energy modes); sph=corrected passes at 16 layers (next test, README)"))
+def test_oscillating_plate_period_default_numerics(compose, tmp_path):
     m = _run(compose, tmp_path, ["scene=oscillating_plate"])["period"]
     assert m["target"] == pytest.approx(0.254, abs=5e-4)
     assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
 
 
-def test_rings_rebound_whole(compose, tmp_path):
-    m = _run(compose, tmp_path, ["scene=rings"])
+def test_oscillating_plate_period(compose, tmp_path):
+    """Kernel-corrected SPH with hourglass damping at 16 layers; a tenth of GMS's
+    artificial stress is kept against the slow growth of a mode that took energy from
+    the plate with none (amplitude down 30 % in 1.5 periods)."""
+    m = _run(compose, tmp_path, ["scene=oscillating_plate", *CORRECTED, "scene.layers=16",
+                                 "scene.materials.plate.artificial_stress=0.1"])["period"]
+    assert m["target"] == pytest.approx(0.254, abs=5e-4)
+    assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
+
+
+@pytest.mark.parametrize("numerics", [[], CORRECTED], ids=["standard", "corrected"])
+def test_rings_rebound_whole(compose, tmp_path, numerics):
+    m = _run(compose, tmp_path, ["scene=rings", *numerics])
     assert m["first_rebound_time"]["passed"]
     assert m["min_pair_distance"]["measured"] >= 0.3
     assert m["fragments_per_ring"]["measured"] == [1, 1]

@@ -1,4 +1,4 @@
-"""SPH rates of change: the two pair loops and the per-particle passes between them.
+"""SPH rates of change: the pair loops and the per-particle passes between them.
 
 Continuity, in the form that stays accurate across density ratios (each particle
 uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
@@ -6,16 +6,25 @@ uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
 delta-SPH density diffusion within one fluid (Molteni & Colagrossi 2009):
   + delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) x_ji / r^2
 Velocity gradient of solids, from solid neighbours only (a fluid sliding past does
-not shear the solid's surface), with the kernel-gradient correction of Randles &
-Libersky (1996) / Bonet & Lok (1999) so that a linear velocity field is exact also
-where the kernel is cut by a free surface:
-  L_i = [sum_j V_j (v_j - v_i) (x) grad_i W_ij] . M_i^-1,
-  M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij
-(skipped where M_i is near singular, e.g. a lone particle).
+not shear the solid's surface):
+  L_i = sum_j V_j (v_j - v_i) (x) B_i grad_i W_ij
 Momentum with the full Cauchy stress sigma = -p I + s, Monaghan (1992) viscosity
 Pi_ij and the Gray-Monaghan-Swift (2001) artificial stress R:
-  dv_i/dt = sum_j m_j [(sigma_i + sigma_j)/(rho_i rho_j) - Pi_ij I
+  dv_i/dt = sum_j m_j [(sigma_i B_i + sigma_j B_j)/(rho_i rho_j) - Pi_ij I
                        + (R_i + R_j) f_ij^n] . grad_i W_ij,  f_ij = W(r)/W(dx)
+B = I is standard SPH. With sph.gradient_correction, B_i = M_i^-1,
+M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over solid neighbours (Randles & Libersky
+1996; Bonet & Lok 1999), in L, in the solid-solid stress forces and in the solids'
+continuity (as -rho tr L): L is then exact for a linear velocity field up to a free
+surface, and, as the forces are the same corrected operator, the work they do is
+exactly the stress power sum_i V_i sigma_i : L_i (energy stays closed).
+sph.hourglass = zeta damps, between solid particles, the relative velocity that the
+mean gradient does not explain (the zero-energy modes the collocated gradient cannot
+see), as a Morris-type viscosity nu = zeta c h on the residual; the idea of penalising
+the departure from the linear field follows Ganzenmueller (2015, CMAME 286):
+  dv_i/dt += sum_j 2 m_j zeta c_ij h / rho_ij (r^2/(r^2 + eta^2)) e_ij F_ij,
+  e_ij = v_i - v_j - (L_i + L_j) x_ij / 2,   grad_i W_ij = F_ij x_ij
+It is zero for a linear velocity field; what it dissipates is booked with the viscosity.
 Energy, the exact counterpart of that momentum equation (total energy is conserved
 pair by pair):  de_i/dt = -1/2 sum_j m_j v_ij . T_ij . grad_i W_ij
 The viscous share 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij and the artificial-stress
@@ -127,38 +136,82 @@ def artificial_stress(table, mat, rho, p, s, dim, R, work, vecs):
 
 
 @njit
-def _corrected_gradient(L, i, dim, l00, l01, l02, l10, l11, l12, l20, l21, l22,
-                        m00, m01, m02, m10, m11, m12, m20, m21, m22, correct):
-    """Store L_i = l . M^-1 (or l where correction is off or M is near singular)."""
+def _add_outer(T, i, g, a0, a1, a2, b0, b1, b2, dim):
+    """T_i += g a (x) b over the first `dim` components."""
+    T[i, 0, 0] += g * a0 * b0
+    T[i, 0, 1] += g * a0 * b1
+    T[i, 1, 0] += g * a1 * b0
+    T[i, 1, 1] += g * a1 * b1
+    if dim == 3:
+        T[i, 0, 2] += g * a0 * b2
+        T[i, 1, 2] += g * a1 * b2
+        T[i, 2, 0] += g * a2 * b0
+        T[i, 2, 1] += g * a2 * b1
+        T[i, 2, 2] += g * a2 * b2
+
+
+@njit
+def _invert_or_identity(T, i, dim):
+    """T_i <- T_i^-1 for a symmetric T_i, or the identity where det T_i < 0.1 (near
+    singular, e.g. a lone particle or a line of particles)."""
     if dim == 2:
-        m02 = m12 = m20 = m21 = 0.0
-        m22 = 1.0
-    c00 = m11 * m22 - m12 * m21
-    c01 = m02 * m21 - m01 * m22
+        T[i, 2, 2] = 1.0
+    m00, m01, m02, m11, m12, m22 = T[i, 0, 0], T[i, 0, 1], T[i, 0, 2], T[i, 1, 1], T[i, 1, 2], T[i, 2, 2]
+    c00 = m11 * m22 - m12 * m12
+    c01 = m02 * m12 - m01 * m22
     c02 = m01 * m12 - m02 * m11
-    det = m00 * c00 + m10 * c01 + m20 * c02
-    if not correct or det < 0.25:
-        i00, i01, i02, i10, i11, i12, i20, i21, i22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
-    else:
-        inv = 1.0 / det
-        i00 = c00 * inv
-        i01 = c01 * inv
-        i02 = c02 * inv
-        i10 = (m12 * m20 - m10 * m22) * inv
-        i11 = (m00 * m22 - m02 * m20) * inv
-        i12 = (m02 * m10 - m00 * m12) * inv
-        i20 = (m10 * m21 - m11 * m20) * inv
-        i21 = (m01 * m20 - m00 * m21) * inv
-        i22 = (m00 * m11 - m01 * m10) * inv
-    L[i, 0, 0] = l00 * i00 + l01 * i10 + l02 * i20
-    L[i, 0, 1] = l00 * i01 + l01 * i11 + l02 * i21
-    L[i, 0, 2] = l00 * i02 + l01 * i12 + l02 * i22
-    L[i, 1, 0] = l10 * i00 + l11 * i10 + l12 * i20
-    L[i, 1, 1] = l10 * i01 + l11 * i11 + l12 * i21
-    L[i, 1, 2] = l10 * i02 + l11 * i12 + l12 * i22
-    L[i, 2, 0] = l20 * i00 + l21 * i10 + l22 * i20
-    L[i, 2, 1] = l20 * i01 + l21 * i11 + l22 * i21
-    L[i, 2, 2] = l20 * i02 + l21 * i12 + l22 * i22
+    det = m00 * c00 + m01 * c01 + m02 * c02
+    if det < 0.1:
+        for a in range(3):
+            for b in range(3):
+                T[i, a, b] = 1.0 if a == b else 0.0
+        return
+    inv = 1.0 / det
+    T[i, 0, 0] = c00 * inv
+    T[i, 0, 1] = T[i, 1, 0] = c01 * inv
+    T[i, 0, 2] = T[i, 2, 0] = c02 * inv
+    T[i, 1, 1] = (m00 * m22 - m02 * m02) * inv
+    T[i, 1, 2] = T[i, 2, 1] = (m02 * m01 - m00 * m12) * inv
+    T[i, 2, 2] = (m00 * m11 - m01 * m01) * inv
+
+
+@pjit
+def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, minv, L):
+    """Before the pair pass, for the options that need every particle's gradient there:
+    L_i of each solid from its solid neighbours, and minv_i = M_i^-1 (the identity
+    unless `correct`, for fluids, and where M_i is near singular)."""
+    n, dim = x.shape
+    inv_h = 1.0 / h
+    f_norm = norm(kid, h, dim) * inv_h * inv_h
+    for i in prange(n):
+        for a in range(3):
+            for b in range(3):
+                minv[i, a, b] = 0.0
+                L[i, a, b] = 0.0
+        if table[mat[i], P.STRENGTH] == P.STRENGTH_NONE:
+            _invert_or_identity(minv, i, dim)
+            continue
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            if table[mat[j], P.STRENGTH] == P.STRENGTH_NONE:
+                continue
+            dx0 = x[i, 0] - x[j, 0]
+            dx1 = x[i, 1] - x[j, 1]
+            dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
+            q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
+            g = -mass[j] / rho[j] * f_norm * shape_f(kid, q)
+            if g == 0.0:
+                continue
+            _add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
+                       v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
+            if correct:
+                _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
+        _invert_or_identity(minv, i, dim)
+        if correct:
+            for a in range(3):
+                r0, r1, r2 = L[i, a, 0], L[i, a, 1], L[i, a, 2]
+                for b in range(3):
+                    L[i, a, b] = r0 * minv[i, 0, b] + r1 * minv[i, 1, b] + r2 * minv[i, 2, b]
 
 
 @njit
@@ -171,8 +224,12 @@ def _ipow(x, n):
 
 @pjit
 def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
-               av_alpha, av_beta, w_dx, as_exp, correct, drho, L, acc, de, de_visc, de_art):
-    """One pass over all pairs: continuity (+ diffusion), L of solids, momentum, energy."""
+               av_alpha, av_beta, w_dx, as_exp, correct, hourglass, gradients_given, minv, L, drho, acc, de, de_visc, de_art):
+    """One pass over all pairs: continuity (+ diffusion), L of solids (unless
+    `gradients_given` by solid_gradients), momentum, energy. With `correct`, solid-solid
+    pairs use the corrected gradient minv_i grad_i W_ij for L, the stress forces and (as
+    -tr L) the solids' continuity; with `hourglass`, they damp the relative velocity
+    that the mean of L_i and L_j does not explain."""
     n, dim = x.shape
     inv_h = 1.0 / h
     w_norm = norm(kid, h, dim)
@@ -197,8 +254,10 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
         rho_i, p_i, c_i, inv_rho_i = rho[i], p[i], c[i], inv_rho[i]
         div = 0.0
         diffusion = 0.0
-        l00 = l01 = l02 = l10 = l11 = l12 = l20 = l21 = l22 = 0.0
-        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        if not gradients_given:
+            for a in range(3):
+                for b in range(3):
+                    L[i, a, b] = 0.0
         a0 = 0.0
         a1 = 0.0
         a2 = 0.0
@@ -220,74 +279,79 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 continue
             vr = dv0 * dx0 + dv1 * dx1 + dv2 * dx2
             vol_j = vol[j]
-            div += vol_j * vr * F
             if delta > 0.0 and mat[j] == mi:
                 diffusion += vol_j * (rho[j] - rho_i) * F
-            solid_j = solid[j]
-            if solid_i and solid_j:
-                g = -vol_j * F
-                l00 += g * dv0 * dx0
-                l01 += g * dv0 * dx1
-                l10 += g * dv1 * dx0
-                l11 += g * dv1 * dx1
-                if dim == 3:
-                    l02 += g * dv0 * dx2
-                    l12 += g * dv1 * dx2
-                    l20 += g * dv2 * dx0
-                    l21 += g * dv2 * dx1
-                    l22 += g * dv2 * dx2
-                if correct:
-                    m00 += g * dx0 * dx0
-                    m01 += g * dx0 * dx1
-                    m10 += g * dx1 * dx0
-                    m11 += g * dx1 * dx1
-                    if dim == 3:
-                        m02 += g * dx0 * dx2
-                        m12 += g * dx1 * dx2
-                        m20 += g * dx2 * dx0
-                        m21 += g * dx2 * dx1
-                        m22 += g * dx2 * dx2
+            both_solid = solid_i and solid[j]
+            if both_solid and correct:
+                # corrected pair directions minv x_ij
+                bi0 = minv[i, 0, 0] * dx0 + minv[i, 0, 1] * dx1 + minv[i, 0, 2] * dx2
+                bi1 = minv[i, 1, 0] * dx0 + minv[i, 1, 1] * dx1 + minv[i, 1, 2] * dx2
+                bi2 = minv[i, 2, 0] * dx0 + minv[i, 2, 1] * dx1 + minv[i, 2, 2] * dx2
+                bj0 = minv[j, 0, 0] * dx0 + minv[j, 0, 1] * dx1 + minv[j, 0, 2] * dx2
+                bj1 = minv[j, 1, 0] * dx0 + minv[j, 1, 1] * dx1 + minv[j, 1, 2] * dx2
+                bj2 = minv[j, 2, 0] * dx0 + minv[j, 2, 1] * dx1 + minv[j, 2, 2] * dx2
+            else:
+                bi0, bi1, bi2, bj0, bj1, bj2 = dx0, dx1, dx2, dx0, dx1, dx2
+            if both_solid and not gradients_given:
+                _add_outer(L, i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
+            if not (solid_i and correct):
+                div += vol_j * vr * F
             inv_rr = inv_rho_i * inv_rho[j]
             visc = 0.0
             if vr < 0.0:
                 mu = h * vr / (r2 + eta2)
                 visc = (-av_alpha * 0.5 * (c_i + c[j]) * mu + av_beta * mu * mu) \
                     * 2.0 / (rho_i + rho[j])
-            iso = (p_i + p[j]) * inv_rr + visc
-            f0 = -iso * dx0
-            f1 = -iso * dx1
-            f2 = -iso * dx2
-            scale = mass[j] * F
-            if solid_i or solid_j:
-                f0 += ((s[i, 0, 0] + s[j, 0, 0]) * dx0 + (s[i, 0, 1] + s[j, 0, 1]) * dx1) * inv_rr
-                f1 += ((s[i, 1, 0] + s[j, 1, 0]) * dx0 + (s[i, 1, 1] + s[j, 1, 1]) * dx1) * inv_rr
+            # (sigma_i b_i + sigma_j b_j) / (rho_i rho_j) - Pi_ij x_ij, sigma = s - p I
+            f0 = -(p_i * bi0 + p[j] * bj0) * inv_rr - visc * dx0
+            f1 = -(p_i * bi1 + p[j] * bj1) * inv_rr - visc * dx1
+            f2 = -(p_i * bi2 + p[j] * bj2) * inv_rr - visc * dx2
+            if solid_i or solid[j]:
+                f0 += (s[i, 0, 0] * bi0 + s[i, 0, 1] * bi1
+                       + s[j, 0, 0] * bj0 + s[j, 0, 1] * bj1) * inv_rr
+                f1 += (s[i, 1, 0] * bi0 + s[i, 1, 1] * bi1
+                       + s[j, 1, 0] * bj0 + s[j, 1, 1] * bj1) * inv_rr
                 if dim == 3:
-                    f0 += (s[i, 0, 2] + s[j, 0, 2]) * dx2 * inv_rr
-                    f1 += (s[i, 1, 2] + s[j, 1, 2]) * dx2 * inv_rr
-                    f2 += ((s[i, 2, 0] + s[j, 2, 0]) * dx0 + (s[i, 2, 1] + s[j, 2, 1]) * dx1
-                           + (s[i, 2, 2] + s[j, 2, 2]) * dx2) * inv_rr
-                if as_i and mat[j] == mi:
-                    fn = _ipow(shape_w(kid, q) * w_norm / w_dx, as_exp)
-                    g0 = ((R[i, 0, 0] + R[j, 0, 0]) * dx0 + (R[i, 0, 1] + R[j, 0, 1]) * dx1) * fn
-                    g1 = ((R[i, 1, 0] + R[j, 1, 0]) * dx0 + (R[i, 1, 1] + R[j, 1, 1]) * dx1) * fn
-                    g2 = 0.0
-                    if dim == 3:
-                        g0 += (R[i, 0, 2] + R[j, 0, 2]) * dx2 * fn
-                        g1 += (R[i, 1, 2] + R[j, 1, 2]) * dx2 * fn
-                        g2 = ((R[i, 2, 0] + R[j, 2, 0]) * dx0 + (R[i, 2, 1] + R[j, 2, 1]) * dx1
-                              + (R[i, 2, 2] + R[j, 2, 2]) * dx2) * fn
-                    f0 += g0
-                    f1 += g1
-                    f2 += g2
-                    dai -= 0.5 * scale * (dv0 * g0 + dv1 * g1 + dv2 * g2)
+                    f0 += (s[i, 0, 2] * bi2 + s[j, 0, 2] * bj2) * inv_rr
+                    f1 += (s[i, 1, 2] * bi2 + s[j, 1, 2] * bj2) * inv_rr
+                    f2 += (s[i, 2, 0] * bi0 + s[i, 2, 1] * bi1 + s[i, 2, 2] * bi2
+                           + s[j, 2, 0] * bj0 + s[j, 2, 1] * bj1 + s[j, 2, 2] * bj2) * inv_rr
+            scale = mass[j] * F
+            if both_solid and hourglass > 0.0:
+                # relative velocity that the mean gradient does not explain
+                e0 = dv0 - 0.5 * ((L[i, 0, 0] + L[j, 0, 0]) * dx0 + (L[i, 0, 1] + L[j, 0, 1]) * dx1
+                                  + (L[i, 0, 2] + L[j, 0, 2]) * dx2)
+                e1 = dv1 - 0.5 * ((L[i, 1, 0] + L[j, 1, 0]) * dx0 + (L[i, 1, 1] + L[j, 1, 1]) * dx1
+                                  + (L[i, 1, 2] + L[j, 1, 2]) * dx2)
+                e2 = dv2 - 0.5 * ((L[i, 2, 0] + L[j, 2, 0]) * dx0 + (L[i, 2, 1] + L[j, 2, 1]) * dx1
+                                  + (L[i, 2, 2] + L[j, 2, 2]) * dx2) if dim == 3 else 0.0
+                kh = hourglass * (c_i + c[j]) * h * r2 / ((r2 + eta2) * (rho_i + rho[j])) * 2.0
+                f0 += kh * e0
+                f1 += kh * e1
+                f2 += kh * e2
+                dvi -= 0.5 * scale * kh * (dv0 * e0 + dv1 * e1 + dv2 * e2)
+            if as_i and both_solid and mat[j] == mi:
+                fn = _ipow(shape_w(kid, q) * w_norm / w_dx, as_exp)
+                g0 = ((R[i, 0, 0] + R[j, 0, 0]) * dx0 + (R[i, 0, 1] + R[j, 0, 1]) * dx1) * fn
+                g1 = ((R[i, 1, 0] + R[j, 1, 0]) * dx0 + (R[i, 1, 1] + R[j, 1, 1]) * dx1) * fn
+                g2 = 0.0
+                if dim == 3:
+                    g0 += (R[i, 0, 2] + R[j, 0, 2]) * dx2 * fn
+                    g1 += (R[i, 1, 2] + R[j, 1, 2]) * dx2 * fn
+                    g2 = ((R[i, 2, 0] + R[j, 2, 0]) * dx0 + (R[i, 2, 1] + R[j, 2, 1]) * dx1
+                          + (R[i, 2, 2] + R[j, 2, 2]) * dx2) * fn
+                f0 += g0
+                f1 += g1
+                f2 += g2
+                dai -= 0.5 * scale * (dv0 * g0 + dv1 * g1 + dv2 * g2)
             a0 += scale * f0
             a1 += scale * f1
             a2 += scale * f2
             dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
             dvi += 0.5 * mass[j] * visc * vr * F
+        if solid_i and correct:
+            div = -(L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2])   # corrected, solid neighbours
         drho[i] = rho_i * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
-        _corrected_gradient(L, i, dim, l00, l01, l02, l10, l11, l12, l20, l21, l22,
-                            m00, m01, m02, m10, m11, m12, m20, m21, m22, correct)
         acc[i, 0] = a0
         acc[i, 1] = a1
         if dim == 3:

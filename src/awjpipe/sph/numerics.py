@@ -21,6 +21,7 @@ class Numerics:
     artificial_stress_exponent: int = 4  # n of f_ij^n
     neighbour_skin: float = 0.1      # extra search radius, fraction of 2h
     gradient_correction: bool = False  # kernel-gradient correction of the solids' grad v
+    hourglass: float = 0.0           # damping of the velocity the solids' gradient misses
     threads: int = 0                 # 0 = all numba threads
 
 
@@ -44,6 +45,7 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
         neighbour_skin=number(cfg, "neighbour_skin", prefix, low=0, high=1,
                               default=d.neighbour_skin),
         gradient_correction=_flag(cfg, "gradient_correction", prefix, d.gradient_correction),
+        hourglass=number(cfg, "hourglass", prefix, low=0, high=10, default=d.hourglass),
         threads=integer(cfg, "threads", prefix, low=0, high=1024, default=d.threads),
     )
 
