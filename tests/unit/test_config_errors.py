@@ -21,6 +21,7 @@ from awjpipe.materials.catalog import load_material
     (["scene.materials.zro2.shear_modulus=nan", "scene.target=zro2"],
      "scene.materials.zro2.shear_modulus"),
     (["sph.kernel=gaussian"], "sph.kernel"),
+    (["sph.hourglass=-1"], "sph.hourglass"),
     (["scene.column_length=2"], "scene.column_length"),
     (["scene.wall_layers=1"], "scene.wall_layers"),
     (["scene.speed=0"], "scene.speed"),

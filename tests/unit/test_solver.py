@@ -71,11 +71,12 @@ def test_total_energy_conserved(material, options):
 
 
 @pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
-def test_parallel_equals_serial(material):
+@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+def test_parallel_equals_serial(material, options):
     results = []
     for threads in (1, 2):
         pt, mats = closed_system(material)
-        solver = Solver(pt, mats, DX, Numerics(threads=threads))
+        solver = Solver(pt, mats, DX, Numerics(threads=threads, **options))
         for _ in range(60):
             solver.step()
         p = solver.particles
