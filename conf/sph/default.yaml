@@ -12,6 +12,6 @@ av_alpha: 1.0              # Monaghan artificial viscosity
 av_beta: 2.0
 artificial_stress_exponent: 4   # integer n of f_ij^n (GMS 2001)
 neighbour_skin: 0.1        # fraction of the 2h support added to the search radius
-gradient_correction: false # Randles-Libersky correction of the solids' grad v (see README)
+gradient_correction: false # corrected kernel gradient for solids: grad v, continuity, stress forces
 hourglass: 0.0             # damping of solid velocity the gradient does not explain (see README)
 threads: 0                 # 0 = all cores

@@ -7,7 +7,7 @@ import pytest
 
 from awjpipe.cli import run_scene
 
-# the kernel-corrected formulation with hourglass damping (README, "Numerics")
+# the kernel-corrected formulation with hourglass damping (README, "Kernel-corrected solids")
 CORRECTED = ["sph=corrected"]
 
 

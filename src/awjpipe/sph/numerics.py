@@ -20,7 +20,7 @@ class Numerics:
     av_beta: float = 2.0             # Monaghan viscosity, quadratic term
     artificial_stress_exponent: int = 4  # n of f_ij^n
     neighbour_skin: float = 0.1      # extra search radius, fraction of 2h
-    gradient_correction: bool = False  # kernel-gradient correction of the solids' grad v
+    gradient_correction: bool = False  # corrected kernel gradient in the solids' pair terms
     hourglass: float = 0.0           # damping of the velocity the solids' gradient misses
     threads: int = 0                 # 0 = all numba threads
 
