@@ -58,7 +58,7 @@ def _hourglass_response(material, velocity):
 
 
 def test_hourglass_damping_ignores_linear_field_and_damps_zigzag(material):
-    linear_gap, on, _ = _hourglass_response(material, linear)
+    linear_gap, _, _ = _hourglass_response(material, linear)
     zigzag_gap, on, off = _hourglass_response(material, zigzag)
     assert zigzag_gap > 0.0
     assert linear_gap < 1e-9 * zigzag_gap
