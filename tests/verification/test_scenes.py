@@ -49,7 +49,7 @@ def test_oscillating_plate_period_default_numerics(compose, tmp_path):
 def test_oscillating_plate_period(compose, tmp_path):
     """Kernel-corrected SPH with hourglass damping at 16 layers; a tenth of GMS's
     artificial stress is kept against the slow growth of a mode that took energy from
-    the plate with none (amplitude down 30 % in 1.5 periods)."""
+    the plate with none (peak tip deflection down 27 % in 1.5 periods)."""
     m = _run(compose, tmp_path, ["scene=oscillating_plate", *CORRECTED, "scene.layers=16",
                                  "scene.materials.plate.artificial_stress=0.1"])["period"]
     assert m["target"] == pytest.approx(0.254, abs=5e-4)
