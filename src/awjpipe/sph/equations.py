@@ -156,7 +156,8 @@ def _invert_or_identity(T, i, dim):
     singular, e.g. a lone particle or a line of particles)."""
     if dim == 2:
         T[i, 2, 2] = 1.0
-    m00, m01, m02, m11, m12, m22 = T[i, 0, 0], T[i, 0, 1], T[i, 0, 2], T[i, 1, 1], T[i, 1, 2], T[i, 2, 2]
+    m00, m01, m02 = T[i, 0, 0], T[i, 0, 1], T[i, 0, 2]
+    m11, m12, m22 = T[i, 1, 1], T[i, 1, 2], T[i, 2, 2]
     c00 = m11 * m22 - m12 * m12
     c01 = m02 * m12 - m01 * m22
     c02 = m01 * m12 - m02 * m11
@@ -224,7 +225,8 @@ def _ipow(x, n):
 
 @pjit
 def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
-               av_alpha, av_beta, w_dx, as_exp, correct, hourglass, gradients_given, minv, L, drho, acc, de, de_visc, de_art):
+               av_alpha, av_beta, w_dx, as_exp, correct, hourglass, gradients_given, minv, L,
+               drho, acc, de, de_visc, de_art):
     """One pass over all pairs: continuity (+ diffusion), L of solids (unless
     `gradients_given` by solid_gradients), momentum, energy. With `correct`, solid-solid
     pairs use the corrected gradient minv_i grad_i W_ij for L, the stress forces and (as
