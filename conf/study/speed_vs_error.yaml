@@ -15,6 +15,7 @@ default: standard            # the variant with the default fidelity's numerics
 verification:
   elastic_bar: [scene=elastic_bar]
   water_hammer_zro2: [scene=water_hammer, scene.target=zro2]
+  slip: [scene=slip]
 variants:
   # spacing (Richardson extrapolation over 10 / 5 / 2.5 um)
   dx_20um: {ladder: spacing, overrides: [fidelity.dx=20.0e-6]}
@@ -30,6 +31,8 @@ variants:
   # kernel, kernel correction (sph=corrected) and time step (at 10 um)
   wendland_c2: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.kernel=wendland_c2]}
   corrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}
+  # ... and with a frictionless water-solid viscosity (passes the slip scene)
+  corrected_frictionless: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected, sph.interface_viscosity=normal]}
   cfl_0.15: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.15]}
   cfl_0.6: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.6]}
   # block trimming (at 10 um)
@@ -38,5 +41,6 @@ variants:
   block_depth_300um: {ladder: block, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, fidelity.block_depth=300.0e-6]}
   # physics reductions (at 10 um)
   elastic_abrasive: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.abrasive.strength=elastic]}
+  frictionless_elastic_abrasive: {ladder: physics, baseline: corrected_frictionless, overrides: [fidelity.dx=10.0e-6, sph=corrected, sph.interface_viscosity=normal, scene.materials.abrasive.strength=elastic]}
   no_density_diffusion: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.water.density_diffusion=0.0]}
   standoff_200um: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.standoff=200.0e-6]}

@@ -104,7 +104,7 @@ def test_speed_vs_error_study_table_and_figure(study):
 
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
-    assert jobs["study_run"] == 36 and jobs["study_point"] == 36 and jobs["study_table"] == 1
+    assert jobs["study_run"] == 40 and jobs["study_point"] == 40 and jobs["study_table"] == 1
 
 
 def replace_once(text, old, new):
@@ -155,6 +155,6 @@ def test_editing_the_analysis_reruns_no_simulation(pipeline):
 def test_default_dry_run_lists_every_target(tmp_path):
     text = snakemake("all", "-n", "--config", f"out={tmp_path}")
     jobs = planned_jobs(text)
-    assert jobs["simulate"] == 6 and jobs["verify"] == 5 and jobs["setup"] == 6
+    assert jobs["simulate"] == 6 and jobs["verify"] == 6 and jobs["setup"] == 6
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text

@@ -22,6 +22,7 @@ from awjpipe.materials.catalog import load_material
      "scene.materials.zro2.shear_modulus"),
     (["sph.kernel=gaussian"], "sph.kernel"),
     (["sph.hourglass=-1"], "sph.hourglass"),
+    (["sph.interface_viscosity=slippery"], "sph.interface_viscosity"),
     (["scene.column_length=2"], "scene.column_length"),
     (["scene.wall_layers=1"], "scene.wall_layers"),
     (["scene.speed=0"], "scene.speed"),

@@ -42,10 +42,13 @@ def momentum(pt):
 
 
 CORRECTED = {"gradient_correction": True, "hourglass": 1.0}
+FRICTIONLESS = {**CORRECTED, "interface_viscosity": "normal"}
+OPTIONS = pytest.mark.parametrize("options", [{}, CORRECTED, FRICTIONLESS],
+                                  ids=["standard", "corrected", "frictionless"])
 
 
 @pytest.mark.parametrize("dim", [2, 3])
-@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+@OPTIONS
 def test_linear_momentum_conserved(material, dim, options):
     pt, mats = closed_system(material, dim)
     solver = Solver(pt, mats, DX, Numerics(**options))
@@ -59,7 +62,7 @@ def test_linear_momentum_conserved(material, dim, options):
     assert solver.particles.damage.max() > 0.0   # the impact did reach the JH-2 branch
 
 
-@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+@OPTIONS
 def test_total_energy_conserved(material, options):
     pt, mats = closed_system(material)
     solver = Solver(pt, mats, DX, Numerics(**options))
@@ -71,7 +74,7 @@ def test_total_energy_conserved(material, options):
 
 
 @pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
-@pytest.mark.parametrize("options", [{}, CORRECTED], ids=["standard", "corrected"])
+@OPTIONS
 def test_parallel_equals_serial(material, options):
     results = []
     for threads in (1, 2):

@@ -9,6 +9,8 @@ from awjpipe.cli import run_scene
 
 # the kernel-corrected formulation with hourglass damping (README, "Kernel-corrected solids")
 CORRECTED = ["sph=corrected"]
+# ... with a frictionless water-solid viscosity (README, "Water sliding over the coating")
+FRICTIONLESS = [*CORRECTED, "sph.interface_viscosity=normal"]
 
 
 def _run(compose, tmp_path, overrides):
@@ -71,3 +73,28 @@ def test_jh2_point_drivers(compose, tmp_path):
     assert failed == []
     assert m["uniaxial_yield_axial_stress"]["rel_error"] < 0.01
     assert m["hydrostatic_pressure"]["rel_error"] < 1e-9
+
+
+def _slip_passes(compose, tmp_path, numerics):
+    m = _run(compose, tmp_path, ["scene=slip", *numerics])
+    assert m["peak_block_stress"]["target"] == 0.0 and m["damaged_particles"]["target"] == 0
+    return m["peak_block_stress"]["passed"] and m["damaged_particles"]["passed"]
+
+
+def test_slip_leaves_the_block_unloaded(compose, tmp_path):
+    """Inviscid water sliding at 300 m/s over JH-2 ZrO2: no damage, and the block's
+    stress under a tenth of the dynamic pressure (0.086 q measured)."""
+    assert _slip_passes(compose, tmp_path, FRICTIONLESS)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known defect of the default numerics: 31 q peak stress and 127 particles fractured "
+    "(water velocities in the coating's continuity, and the pair viscosity's friction)"))
+def test_slip_leaves_the_block_unloaded_default_numerics(compose, tmp_path):
+    assert _slip_passes(compose, tmp_path, [])
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "the pair viscosity's friction: 6.7 q peak stress (no damage) with sph=corrected"))
+def test_slip_leaves_the_block_unloaded_corrected_numerics(compose, tmp_path):
+    assert _slip_passes(compose, tmp_path, CORRECTED)

@@ -118,10 +118,11 @@ def verification_summary(metrics_paths, out):
                 names.append(f"{data['scene']}: {key}")
                 errors.append(max(m["rel_error"], 1e-16))
                 passed.append(m["passed"])
-    fig, ax = plt.subplots(figsize=(6, 0.35 * len(names) + 1.2))
+    fig, ax = plt.subplots(figsize=(7.5, 0.35 * len(names) + 1.4))
     ax.barh(names, errors, color=["tab:green" if p else "tab:red" for p in passed])
     ax.set_xscale("log")
-    ax.set_xlabel("relative error against the closed form [-] (green: within tolerance)")
+    ax.set_xlabel("relative error against the closed form [-], or the value itself where\n"
+                  "the closed form is 0 (slip: q, particles); green: within tolerance")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)

@@ -1,7 +1,8 @@
 """Scenes runnable as `awjpipe-run scene=<name>`; each `run(cfg, outdir)` returns
 the metrics that the CLI writes to metrics.json."""
 
-from awjpipe.scenes import awj, elastic_bar, jh2_point, oscillating_plate, rings, water_hammer
+from awjpipe.scenes import (awj, elastic_bar, jh2_point, oscillating_plate, rings, slip,
+                            water_hammer)
 
 SCENES = {
     "water_hammer": water_hammer.run,
@@ -9,5 +10,6 @@ SCENES = {
     "oscillating_plate": oscillating_plate.run,
     "rings": rings.run,
     "jh2_point": jh2_point.run,
+    "slip": slip.run,
     "awj": awj.run,
 }

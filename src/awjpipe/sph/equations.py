@@ -3,6 +3,9 @@
 Continuity, in the form that stays accurate across density ratios (each particle
 uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
   drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij,  V_j = m_j / rho_j
+over all neighbours. A fluid sliding over a solid then puts its tangential velocity
+jump, which is not the solid's strain, into the solid's density rate (the `slip` scene);
+sph.gradient_correction takes a solid's continuity from its solid neighbours instead.
 delta-SPH density diffusion within one fluid (Molteni & Colagrossi 2009):
   + delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) x_ji / r^2
 Velocity gradient of solids, from solid neighbours only (a fluid sliding past does
@@ -25,6 +28,17 @@ the departure from the linear field follows Ganzenmueller (2015, CMAME 286):
   dv_i/dt += sum_j 2 m_j zeta c_ij h / rho_ij (r^2/(r^2 + eta^2)) e_ij F_ij,
   e_ij = v_i - v_j - (L_i + L_j) x_ij / 2,   grad_i W_ij = F_ij x_ij
 It is zero for a linear velocity field; what it dissipates is booked with the viscosity.
+sph.interface_viscosity picks Pi_ij between a fluid and a solid particle. `pair` is
+Monaghan's form above; across an interface that slips it acts as a friction, which an
+inviscid fluid does not exert (water sliding at 300 m/s over ZrO2 sends a shear wave of
+about 230 MPa into it, the `slip` scene). `normal` keeps only the approach along the
+interface normal n, the direction of c_i + c_j with c = sum_k V_k grad W over neighbours
+k of the solid's material (its colour gradient at both particles, the same for the pair,
+so momentum stays exact): v_ij . x_ij -> (v_ij . n)(x_ij . n), pushing along n only. It
+falls back to `pair` where |c_i + c_j| h < 0.05 (no surface there) and where the solid's
+own particles fill less than MIN_FILL of its support (a body a few particles across, whose
+normal means little: a 2 x 2 elastic grain let water through it with `normal` there).
+`none` leaves the pressure alone to keep the two apart.
 Energy, the exact counterpart of that momentum equation (total energy is conserved
 pair by pair):  de_i/dt = -1/2 sum_j m_j v_ij . T_ij . grad_i W_ij
 The viscous share 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij and the artificial-stress
@@ -38,7 +52,13 @@ import numpy as np
 from awjpipe.jit import njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.materials.elastic import equivalent_strain_rate, stress_rate
-from awjpipe.sph.kernels import norm, shape_f, shape_w
+from awjpipe.sph.kernels import SUPPORT, norm, shape_f, shape_w
+
+# sph.interface_viscosity: the artificial viscosity of a fluid-solid pair
+INTERFACE_PAIR, INTERFACE_NORMAL, INTERFACE_NONE = 0, 1, 2
+MIN_FILL = 0.35   # `normal` needs a solid whose own particles fill this much of its support
+INTERFACE_VISCOSITY = {"pair": INTERFACE_PAIR, "normal": INTERFACE_NORMAL,
+                       "none": INTERFACE_NONE}
 
 
 @pjit
@@ -177,19 +197,32 @@ def _invert_or_identity(T, i, dim):
 
 
 @pjit
-def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, minv, L):
+def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with_colour,
+                    minv, L, colour, fill):
     """Before the pair pass, for the options that need every particle's gradient there:
-    L_i of each solid from its solid neighbours, and minv_i = M_i^-1 (the identity
-    unless `correct`, for fluids, and where M_i is near singular)."""
+    L_i of each solid from its solid neighbours, minv_i = M_i^-1 (the identity unless
+    `correct`, for fluids, and where M_i is near singular), and, `with_colour`, for every
+    particle the gradient of each solid material m's colour function,
+    colour_i,m = sum_j V_j grad_i W_ij over neighbours j of material m [1/m] (it points
+    into that solid near its surface); for each solid, `fill`, the fraction of its kernel
+    support that particles of its own material fill (on a 2D lattice with hdx 1.3: 0.99
+    inside, 0.61 on a flat surface, 0.38 at a square corner, 0.19 in a grain of 2 x 2)."""
     n, dim = x.shape
     inv_h = 1.0 / h
     f_norm = norm(kid, h, dim) * inv_h * inv_h
+    radius = SUPPORT * h
+    support = math.pi * radius**2 if dim == 2 else 4.0 / 3.0 * math.pi * radius**3
     for i in prange(n):
+        own = 0.0
+        for m in range(colour.shape[1]):
+            for a in range(3):
+                colour[i, m, a] = 0.0
         for a in range(3):
             for b in range(3):
                 minv[i, a, b] = 0.0
                 L[i, a, b] = 0.0
-        if table[mat[i], P.STRENGTH] == P.STRENGTH_NONE:
+        solid_i = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+        if not (solid_i or with_colour):
             _invert_or_identity(minv, i, dim)
             continue
         for k in range(nnb[i]):
@@ -200,15 +233,23 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, minv
             dx1 = x[i, 1] - x[j, 1]
             dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
             q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
+            if q < SUPPORT and mat[j] == mat[i]:
+                own += mass[j] / rho[j]
             g = -mass[j] / rho[j] * f_norm * shape_f(kid, q)
             if g == 0.0:
+                continue
+            colour[i, mat[j], 0] -= g * dx0
+            colour[i, mat[j], 1] -= g * dx1
+            colour[i, mat[j], 2] -= g * dx2
+            if not solid_i:
                 continue
             _add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
                        v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
             if correct:
                 _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
+        fill[i] = (own + mass[i] / rho[i]) / support if solid_i else 0.0
         _invert_or_identity(minv, i, dim)
-        if correct:
+        if correct and solid_i:
             for a in range(3):
                 r0, r1, r2 = L[i, a, 0], L[i, a, 1], L[i, a, 2]
                 for b in range(3):
@@ -225,13 +266,14 @@ def _ipow(x, n):
 
 @pjit
 def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
-               av_alpha, av_beta, w_dx, as_exp, correct, hourglass, gradients_given, minv, L,
-               drho, acc, de, de_visc, de_art):
+               av_alpha, av_beta, av_interface, w_dx, as_exp, correct, hourglass,
+               gradients_given, minv, L, colour, fill, drho, acc, de, de_visc, de_art):
     """One pass over all pairs: continuity (+ diffusion), L of solids (unless
     `gradients_given` by solid_gradients), momentum, energy. With `correct`, solid-solid
     pairs use the corrected gradient minv_i grad_i W_ij for L, the stress forces and (as
     -tr L) the solids' continuity; with `hourglass`, they damp the relative velocity
-    that the mean of L_i and L_j does not explain."""
+    that the mean of L_i and L_j does not explain. `av_interface` is the viscosity of a
+    fluid-solid pair: INTERFACE_PAIR, INTERFACE_NORMAL (along `colour`) or INTERFACE_NONE."""
     n, dim = x.shape
     inv_h = 1.0 / h
     w_norm = norm(kid, h, dim)
@@ -299,15 +341,32 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             if not (solid_i and correct):
                 div += vol_j * vr * F
             inv_rr = inv_rho_i * inv_rho[j]
+            # the viscosity acts on the approach vr_av, along (u0, u1, u2)
+            u0, u1, u2, vr_av = dx0, dx1, dx2, vr
+            if solid_i != solid[j] and av_interface != INTERFACE_PAIR:
+                # the pair's normal: the solid's colour gradient at both particles
+                ms = mi if solid_i else mat[j]
+                fill_s = fill[i] if solid_i else fill[j]
+                m0 = colour[i, ms, 0] + colour[j, ms, 0]
+                m1 = colour[i, ms, 1] + colour[j, ms, 1]
+                m2 = colour[i, ms, 2] + colour[j, ms, 2]
+                size = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+                if av_interface == INTERFACE_NONE:
+                    vr_av = 0.0
+                elif size * h > 0.05 and fill_s >= MIN_FILL:
+                    m0, m1, m2 = m0 / size, m1 / size, m2 / size
+                    xn = dx0 * m0 + dx1 * m1 + dx2 * m2
+                    vr_av = (dv0 * m0 + dv1 * m1 + dv2 * m2) * xn
+                    u0, u1, u2 = xn * m0, xn * m1, xn * m2
             visc = 0.0
-            if vr < 0.0:
-                mu = h * vr / (r2 + eta2)
+            if vr_av < 0.0:
+                mu = h * vr_av / (r2 + eta2)
                 visc = (-av_alpha * 0.5 * (c_i + c[j]) * mu + av_beta * mu * mu) \
                     * 2.0 / (rho_i + rho[j])
-            # (sigma_i b_i + sigma_j b_j) / (rho_i rho_j) - Pi_ij x_ij, sigma = s - p I
-            f0 = -(p_i * bi0 + p[j] * bj0) * inv_rr - visc * dx0
-            f1 = -(p_i * bi1 + p[j] * bj1) * inv_rr - visc * dx1
-            f2 = -(p_i * bi2 + p[j] * bj2) * inv_rr - visc * dx2
+            # (sigma_i b_i + sigma_j b_j) / (rho_i rho_j) - Pi_ij u_ij, sigma = s - p I
+            f0 = -(p_i * bi0 + p[j] * bj0) * inv_rr - visc * u0
+            f1 = -(p_i * bi1 + p[j] * bj1) * inv_rr - visc * u1
+            f2 = -(p_i * bi2 + p[j] * bj2) * inv_rr - visc * u2
             if solid_i or solid[j]:
                 f0 += (s[i, 0, 0] * bi0 + s[i, 0, 1] * bi1
                        + s[j, 0, 0] * bj0 + s[j, 0, 1] * bj1) * inv_rr
@@ -350,7 +409,7 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             a1 += scale * f1
             a2 += scale * f2
             dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
-            dvi += 0.5 * mass[j] * visc * vr * F
+            dvi += 0.5 * mass[j] * visc * vr_av * F
         if solid_i and correct:
             div = -(L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2])   # corrected, solid neighbours
         drho[i] = rho_i * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion

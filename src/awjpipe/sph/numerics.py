@@ -3,6 +3,7 @@
 from dataclasses import dataclass
 
 from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
+from awjpipe.sph.equations import INTERFACE_VISCOSITY
 from awjpipe.sph.kernels import KERNELS
 
 
@@ -18,6 +19,7 @@ class Numerics:
     pair_distance_floor: float = 0.1  # [dx]; two particles closer than this stop the run
     av_alpha: float = 1.0            # Monaghan viscosity, linear term
     av_beta: float = 2.0             # Monaghan viscosity, quadratic term
+    interface_viscosity: str = "pair"  # that viscosity between a fluid and a solid
     artificial_stress_exponent: int = 4  # n of f_ij^n
     neighbour_skin: float = 0.1      # extra search radius, fraction of 2h
     gradient_correction: bool = False  # corrected kernel gradient in the solids' pair terms
@@ -40,6 +42,8 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
                                    default=d.pair_distance_floor),
         av_alpha=number(cfg, "av_alpha", prefix, low=0, high=10, default=d.av_alpha),
         av_beta=number(cfg, "av_beta", prefix, low=0, high=10, default=d.av_beta),
+        interface_viscosity=choice(cfg, "interface_viscosity", prefix, INTERFACE_VISCOSITY,
+                                   default=d.interface_viscosity),
         artificial_stress_exponent=integer(cfg, "artificial_stress_exponent", prefix, low=1,
                                            high=8, default=d.artificial_stress_exponent),
         neighbour_skin=number(cfg, "neighbour_skin", prefix, low=0, high=1,

@@ -25,8 +25,8 @@ from awjpipe.jit import njit
 from awjpipe.materials import params as P
 from awjpipe.materials.constitutive import update_state
 from awjpipe.jit import pjit, prange
-from awjpipe.sph.equations import (artificial_stress, deviatoric_rates, pair_rates,
-                                   solid_gradients)
+from awjpipe.sph.equations import (INTERFACE_NORMAL, INTERFACE_VISCOSITY, artificial_stress,
+                                   deviatoric_rates, pair_rates, solid_gradients)
 from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
 from awjpipe.sph.neighbours import CellGrid, closest_pair, neighbour_list
 
@@ -148,6 +148,9 @@ class Solver:
         self.ds = np.zeros((n, 3, 3))
         self.L = np.zeros((n, 3, 3))
         self.minv = np.zeros((n, 3, 3))   # kernel-correction matrices (sph.gradient_correction)
+        # each solid material's colour gradient [1/m] (sph.interface_viscosity)
+        self.colour = np.zeros((n, len(self.materials), 3))
+        self.fill = np.zeros(n)
         self.R = np.zeros((n, 3, 3))
         self._work = np.zeros((n, 3, 3))
         self._vecs = np.zeros((n, 3, 3))
@@ -185,17 +188,21 @@ class Solver:
         pt = self.particles
         artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
                           self._work, self._vecs)
-        correct = self.num.gradient_correction
-        # a pre-pass only where an option needs every particle's gradient first
-        given = correct or self.num.hourglass > 0.0
+        num = self.num
+        correct = num.gradient_correction
+        interface = INTERFACE_VISCOSITY[num.interface_viscosity]
+        # a pre-pass only where an option needs every particle's gradient or normal first
+        with_colour = interface == INTERFACE_NORMAL
+        given = correct or num.hourglass > 0.0 or with_colour
         if given:
             solid_gradients(pt.x, pt.v, pt.mass, pt.rho, pt.mat, self.nbr, self.nnb, self.table,
-                            self.kid, self.h, correct, self.minv, self.L)
+                            self.kid, self.h, correct, with_colour, self.minv, self.L,
+                            self.colour, self.fill)
         pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
-                   self.nnb, self.table, self.kid, self.h, self.num.av_alpha, self.num.av_beta,
-                   self.w_dx, self.num.artificial_stress_exponent, correct, self.num.hourglass,
-                   given, self.minv, self.L, self.drho, self.acc,
-                   self.de, self.de_visc, self.de_art)
+                   self.nnb, self.table, self.kid, self.h, num.av_alpha, num.av_beta,
+                   interface, self.w_dx, num.artificial_stress_exponent, correct,
+                   num.hourglass, given, self.minv, self.L, self.colour, self.fill, self.drho,
+                   self.acc, self.de, self.de_visc, self.de_art)
         deviatoric_rates(self.table, pt.mat, pt.s, self.L, self.ds, pt.eps_rate)
         self.acc[pt.kinematic] = 0.0
 

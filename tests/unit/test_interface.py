@@ -1,0 +1,55 @@
+"""Water sliding over a ZrO2 block at rest, with no pressure anywhere (both at their
+rest density): an inviscid fluid exerts no force on the block then. Monaghan's pair
+viscosity drags the block along (a friction); `sph.interface_viscosity=normal` exerts
+none; and with the gradient correction the water's velocities stay out of the block's
+continuity."""
+
+import numpy as np
+import pytest
+
+from awjpipe.scenes.geometry import lattice
+from awjpipe.sph.numerics import Numerics
+from awjpipe.sph.particles import Particles
+from awjpipe.sph.solver import Solver
+
+DX = 1.0e-5       # m
+SPEED = 300.0     # m/s, along x
+
+
+def sliding_layer(material, numerics):
+    water, zro2 = material("water"), material("zro2")
+    block = lattice([-40 * DX, -12 * DX], [40 * DX, 0.0], DX)
+    layer = lattice([-20 * DX, 0.0], [20 * DX, 5 * DX], DX)
+    pt = Particles.concatenate([
+        Particles.create(layer, [SPEED, 0.0], water.density * DX * DX, water.density, 0),
+        Particles.create(block, [0.0, 0.0], zro2.density * DX * DX, zro2.density, 1)])
+    solver = Solver(pt, [water, zro2], DX, numerics)
+    solver.rates()
+    return solver
+
+
+def block_force(solver):
+    """Total force on the block [N/m] and the block's largest |drho/dt| / rho."""
+    pt = solver.particles
+    blk = pt.mat == 1
+    force = (pt.mass[blk, None] * solver.acc[blk]).sum(axis=0)
+    return force, np.abs(solver.drho[blk] / pt.rho[blk]).max()
+
+
+@pytest.mark.parametrize("correct", [False, True], ids=["plain", "corrected"])
+def test_pair_viscosity_drags_the_block_and_normal_one_does_not(material, correct):
+    pair, _ = block_force(sliding_layer(material, Numerics(gradient_correction=correct)))
+    normal, _ = block_force(sliding_layer(material, Numerics(
+        gradient_correction=correct, interface_viscosity="normal")))
+    # a drag along the flow, of the order of the dynamic pressure (45 MPa) over the layer
+    q_times_length = 0.5 * 1000.0 * SPEED**2 * 40 * DX
+    assert pair[0] > 0.1 * q_times_length
+    assert np.abs(normal).max() < 1e-9 * pair[0]
+
+
+def test_water_velocities_stay_out_of_the_corrected_solid_continuity(material):
+    _, plain = block_force(sliding_layer(material, Numerics(interface_viscosity="normal")))
+    _, corrected = block_force(sliding_layer(material, Numerics(
+        gradient_correction=True, interface_viscosity="normal")))
+    assert plain > 1e6       # 1/s: the layer's ends compress and stretch the block's surface
+    assert corrected == 0.0
