@@ -4,8 +4,7 @@ stress (p = 0 on the water side) and no shear, so the closed form is a block tha
 stays unloaded: no stress and no damage. This is what the jet does over most of the
 coating at oblique incidence, with the water hammer taken away. The measured stress is
 the largest of |p| and the von Mises stress over the free (unclamped) block during the
-run, relative to the jet's dynamic pressure q = rho_w V^2 / 2 (45 MPa at 300 m/s);
-what remains is the artificial viscosity's friction at the interface.
+run, relative to the jet's dynamic pressure q = rho_w V^2 / 2 (45 MPa at 300 m/s).
 """
 
 import time

@@ -343,7 +343,9 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             inv_rr = inv_rho_i * inv_rho[j]
             # the viscosity acts on the approach vr_av, along (u0, u1, u2)
             u0, u1, u2, vr_av = dx0, dx1, dx2, vr
-            if solid_i != solid[j] and av_interface != INTERFACE_PAIR:
+            if solid_i != solid[j] and av_interface == INTERFACE_NONE:
+                vr_av = 0.0
+            elif solid_i != solid[j] and av_interface == INTERFACE_NORMAL:
                 # the pair's normal: the solid's colour gradient at both particles
                 ms = mi if solid_i else mat[j]
                 fill_s = fill[i] if solid_i else fill[j]
@@ -351,9 +353,7 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 m1 = colour[i, ms, 1] + colour[j, ms, 1]
                 m2 = colour[i, ms, 2] + colour[j, ms, 2]
                 size = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
-                if av_interface == INTERFACE_NONE:
-                    vr_av = 0.0
-                elif size * h > 0.05 and fill_s >= MIN_FILL:
+                if size * h > 0.05 and fill_s >= MIN_FILL:
                     m0, m1, m2 = m0 / size, m1 / size, m2 / size
                     xn = dx0 * m0 + dx1 * m1 + dx2 * m2
                     vr_av = (dv0 * m0 + dv1 * m1 + dv2 * m2) * xn
