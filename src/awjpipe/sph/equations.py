@@ -233,21 +233,22 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
             dx1 = x[i, 1] - x[j, 1]
             dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
             q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
-            if q < SUPPORT and mat[j] == mat[i]:
+            if with_colour and q < SUPPORT and mat[j] == mat[i]:
                 own += mass[j] / rho[j]
             g = -mass[j] / rho[j] * f_norm * shape_f(kid, q)
             if g == 0.0:
                 continue
-            colour[i, mat[j], 0] -= g * dx0
-            colour[i, mat[j], 1] -= g * dx1
-            colour[i, mat[j], 2] -= g * dx2
+            if with_colour:
+                colour[i, mat[j], 0] -= g * dx0
+                colour[i, mat[j], 1] -= g * dx1
+                colour[i, mat[j], 2] -= g * dx2
             if not solid_i:
                 continue
             _add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
                        v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
             if correct:
                 _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
-        fill[i] = (own + mass[i] / rho[i]) / support if solid_i else 0.0
+        fill[i] = (own + mass[i] / rho[i]) / support if solid_i and with_colour else 0.0
         _invert_or_identity(minv, i, dim)
         if correct and solid_i:
             for a in range(3):
