@@ -4,7 +4,8 @@ wall time, steps, the smallest step, the smallest pair distance, the largest wat
 density ratio, the worst energy-closure error over the run and at its end (with the
 drift per simulated microsecond), mass balance, penetrations and the pit metrics.
 
-    python benchmarks/hard_cases.py [--fidelity test] [--cases normal_600 long_run]
+    python benchmarks/hard_cases.py [--fidelity test] [--sph corrected_frictionless]
+                                    [--cases normal_600 long_run]
 """
 
 import argparse
@@ -20,8 +21,8 @@ from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import CONF_DIR
 
 
-def measure(name, fidelity, root):
-    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}"])
+def measure(name, fidelity, numerics, root):
+    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}", f"sph={numerics}"])
     out = Path(root) / name
     run_scene(cfg, out)
     run = json.loads((out / "run.json").read_text())
@@ -45,11 +46,12 @@ def measure(name, fidelity, root):
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--fidelity", default="test")
+    ap.add_argument("--sph", default="default", help="numerics: a conf/sph option")
     ap.add_argument("--cases", nargs="*",
                     default=sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml")))
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as root:
-        rows = [measure(name, args.fidelity, root) for name in args.cases]
+        rows = [measure(name, args.fidelity, args.sph, root) for name in args.cases]
     keys = list(rows[0])
     print("| " + " | ".join(keys) + " |")
     print("|" + "---|" * len(keys))

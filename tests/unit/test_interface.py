@@ -53,3 +53,47 @@ def test_water_velocities_stay_out_of_the_corrected_solid_continuity(material):
         gradient_correction=True, interface_viscosity="normal")))
     assert plain > 1e6       # 1/s: the layer's ends compress and stretch the block's surface
     assert corrected == 0.0
+
+
+@pytest.mark.parametrize("correct", [False, True], ids=["plain", "corrected"])
+def test_a_grain_of_another_solid_does_not_strain_the_block_before_it_strikes(material, correct):
+    """An elastic alumina grain flying along the ZrO2 surface, one spacing above it, is a
+    separate body: the block's velocity gradient (and so its stress rate) comes from
+    ZrO2 alone and stays zero; the grain, with no particle of its own around it, has
+    no gradient either, and its density follows the all-neighbour continuity."""
+    abrasive, zro2 = material("abrasive"), material("zro2")
+    block = lattice([-10 * DX, -6 * DX], [10 * DX, 0.0], DX)
+    pt = Particles.concatenate([
+        Particles.create(np.array([[0.0, 1.0 * DX]]), [SPEED, -SPEED],
+                         abrasive.density * DX * DX, abrasive.density, 0),
+        Particles.create(block, [0.0, 0.0], zro2.density * DX * DX, zro2.density, 1)])
+    solver = Solver(pt, [abrasive, zro2], DX, Numerics(gradient_correction=correct,
+                                                       interface_viscosity="normal"))
+    solver.rates()
+    grain = solver.particles.mat == 0
+    assert np.abs(solver.L[~grain]).max() == 0.0
+    assert np.abs(solver.L[grain]).max() == 0.0
+    assert not solver.own_gradient[grain].any()
+    assert solver.drho[grain][0] > 0.0   # it closes in on the block: it compresses
+    assert np.abs(solver.acc[grain]).max() > 0.0   # and the contact still pushes it
+
+
+def test_two_touching_one_particle_grains_resolve_no_strain_when_corrected(material):
+    """Two alumina grains one spacing apart, separating at 600 m/s: their own particles
+    cannot span M_i, so with the gradient correction neither has a velocity gradient
+    (without it the pair reads as a stretched continuum: the check that the test sees
+    the difference)."""
+    abrasive = material("abrasive")
+    pair = np.array([[0.0, 0.0], [DX, 0.0]])
+
+    def gradients(correct):
+        pt = Particles.create(pair, np.array([[-SPEED, 0.0], [SPEED, 0.0]]),
+                              abrasive.density * DX * DX, abrasive.density, 0)
+        solver = Solver(pt, [abrasive], DX, Numerics(gradient_correction=correct))
+        solver.rates()
+        return solver
+
+    plain, corrected = gradients(False), gradients(True)
+    assert np.abs(plain.L[:, 0, 0]).min() > 1e7      # 1/s
+    assert np.abs(corrected.L).max() == 0.0
+    assert not corrected.own_gradient.any()

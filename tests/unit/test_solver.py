@@ -16,7 +16,9 @@ DX = 1.0e-5
 
 
 def closed_system(material, dim=2):
-    """Water blob and abrasive grain striking a free ZrO2 block: three materials, no walls."""
+    """Water blob and abrasive grain striking a free ZrO2 block at 600 m/s, fast enough
+    to fracture ZrO2 under every numerics option (at 300 m/s the corrected ones leave
+    it intact): three materials, no walls."""
     mats = [material("water"), material("abrasive"), material("zro2")]
     rng = np.random.default_rng(11)
     lo = [0.0] * dim
@@ -28,7 +30,7 @@ def closed_system(material, dim=2):
     grain = lattice([1 * DX] + [2 * DX] * (dim - 1), [3 * DX] + [4 * DX] * (dim - 1), DX)
     grain[:, -1] += 11.0 * DX
     parts = []
-    for x, m, speed in ((block, 2, 0.0), (water, 0, -300.0), (grain, 1, -300.0)):
+    for x, m, speed in ((block, 2, 0.0), (water, 0, -600.0), (grain, 1, -600.0)):
         v = np.zeros_like(x)
         v[:, -1] = speed
         v += rng.normal(0.0, 1.0, v.shape)

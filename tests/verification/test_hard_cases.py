@@ -1,5 +1,5 @@
-"""Stability on hard cases (conf/hard/*.yaml) at the test fidelity, and an unstable
-run caught by the guards.
+"""Stability on hard cases (conf/hard/*.yaml) at the test fidelity, under the default
+numerics and under `sph=corrected_frictionless`, and an unstable run caught by the guards.
 
 Each hard case must finish with no NaN/Inf, its time step above the floor, no jet
 particle inside the coating, mass booked to 1e-12, the energy closure within the
@@ -20,20 +20,22 @@ from awjpipe.materials.catalog import CONF_DIR
 from awjpipe.sph.solver import SimulationError
 
 HARD = sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml"))
+# the default numerics, and the set that passes the slip scene (README)
+NUMERICS = ["default", "corrected_frictionless"]
 _RUNS = {}
 
 
 @pytest.fixture(scope="module")
 def hard_run(tmp_path_factory):
     """Run a hard case once per module: (config, run.json, profiles dataset)."""
-    def run(name):
-        if name not in _RUNS:
-            cfg = compose_config([f"hard={name}", "fidelity=test"])
-            out = tmp_path_factory.mktemp(name)
+    def run(name, numerics="default"):
+        if (name, numerics) not in _RUNS:
+            cfg = compose_config([f"hard={name}", "fidelity=test", f"sph={numerics}"])
+            out = tmp_path_factory.mktemp(f"{name}_{numerics}")
             run_scene(cfg, out)
             ds = profiles_stage(out, cfg["analysis"])
-            _RUNS[name] = (cfg, json.loads((out / "run.json").read_text()), ds, out)
-        return _RUNS[name]
+            _RUNS[name, numerics] = (cfg, json.loads((out / "run.json").read_text()), ds, out)
+        return _RUNS[name, numerics]
     return run
 
 
@@ -42,9 +44,10 @@ def test_the_suite_has_every_hard_case_of_the_issue():
                          "edge_strike", "long_run", "water_only"}
 
 
+@pytest.mark.parametrize("numerics", NUMERICS)
 @pytest.mark.parametrize("name", HARD)
-def test_hard_case_is_stable(hard_run, name):
-    cfg, run, ds, out = hard_run(name)
+def test_hard_case_is_stable(hard_run, name, numerics):
+    cfg, run, ds, out = hard_run(name, numerics)
     assert run["simulated_time_s"] == pytest.approx(cfg["fidelity"]["duration"], rel=1e-9)
     assert run["dt_min_s"] > cfg["sph"]["dt_floor"]
     assert run["penetration_count"] == 0
@@ -90,18 +93,24 @@ def test_pre_damaged_coating_starts_and_stays_fractured(hard_run):
     assert float(ds["max_depth_physical"].values[-1]) < 0.5 * run["block_depth_m"]
 
 
-def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run):
-    water = hard_run("water_only")[1]
-    abrasive = hard_run("normal_300")[1]
+@pytest.mark.parametrize("numerics", NUMERICS)
+def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, numerics):
+    water = hard_run("water_only", numerics)[1]
+    abrasive = hard_run("normal_300", numerics)[1]
     assert water["eroded_coating_mass_kg"] <= abrasive["eroded_coating_mass_kg"]
 
 
-@pytest.mark.xfail(strict=True, reason="measured: the water-only jet damages MORE coating "
-                   "than the 1 % jet (damage-weighted mass 9.98e-5 vs 9.25e-5 kg/m at test "
-                   "fidelity; 1.47e-4 vs 1.39e-4 / 1.45e-4 at draft, seeds 1 / 2); neither erodes")
-def test_water_only_jet_damages_less_than_with_abrasive(hard_run):
-    water = hard_run("water_only")[1]
-    abrasive = hard_run("normal_300")[1]
+@pytest.mark.parametrize("numerics", [
+    pytest.param("default", marks=pytest.mark.xfail(strict=True, reason=(
+        "measured: the water-only jet damages MORE coating than the 1 % jet (damage-weighted "
+        "mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / 1.45e-4 at "
+        "draft, seeds 1 / 2); neither erodes; that damage is the numerics' (slip scene)"))),
+    pytest.param("corrected_frictionless", marks=pytest.mark.xfail(strict=True, reason=(
+        "measured: neither jet damages any coating at test fidelity (damage-weighted mass "
+        "0 and 0): one-particle grains leave ZrO2 intact with these numerics")))])
+def test_water_only_jet_damages_less_than_with_abrasive(hard_run, numerics):
+    water = hard_run("water_only", numerics)[1]
+    abrasive = hard_run("normal_300", numerics)[1]
     assert water["damage_weighted_coating_mass_kg"] < abrasive["damage_weighted_coating_mass_kg"]
 
 

@@ -5,19 +5,25 @@ uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
   drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij,  V_j = m_j / rho_j
 over all neighbours. A fluid sliding over a solid then puts its tangential velocity
 jump, which is not the solid's strain, into the solid's density rate (the `slip` scene);
-sph.gradient_correction takes a solid's continuity from its solid neighbours instead.
+sph.gradient_correction takes a solid's continuity from its own material instead (as
+-tr L, where M_i below is invertible; a lone particle, e.g. a one-particle grain, keeps
+the form above).
 delta-SPH density diffusion within one fluid (Molteni & Colagrossi 2009):
   + delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) x_ji / r^2
-Velocity gradient of solids, from solid neighbours only (a fluid sliding past does
-not shear the solid's surface):
+Velocity gradient of solids, from neighbours of the same material only (a fluid
+sliding past does not shear the solid's surface, and a grain of another solid is a
+separate body: with L over all solids the coating's strain rate saw an alumina grain
+2h away, before it struck, and that alone fractured ZrO2 under elastic grains):
   L_i = sum_j V_j (v_j - v_i) (x) B_i grad_i W_ij
+Two solids of different materials meet by contact: pressure, both deviatoric stresses
+and the viscosity, through the uncorrected gradient.
 Momentum with the full Cauchy stress sigma = -p I + s, Monaghan (1992) viscosity
 Pi_ij and the Gray-Monaghan-Swift (2001) artificial stress R:
   dv_i/dt = sum_j m_j [(sigma_i B_i + sigma_j B_j)/(rho_i rho_j) - Pi_ij I
                        + (R_i + R_j) f_ij^n] . grad_i W_ij,  f_ij = W(r)/W(dx)
 B = I is standard SPH. With sph.gradient_correction, B_i = M_i^-1,
-M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over solid neighbours (Randles & Libersky
-1996; Bonet & Lok 1999), in L, in the solid-solid stress forces and in the solids'
+M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over neighbours of its material (Randles &
+Libersky 1996; Bonet & Lok 1999), in L, in the stress forces within a solid and in the solids'
 continuity (as -rho tr L): L is then exact for a linear velocity field up to a free
 surface, and, as the forces are the same corrected operator, the work they do is
 exactly the stress power sum_i V_i sigma_i : L_i (energy stays closed).
@@ -173,7 +179,7 @@ def _add_outer(T, i, g, a0, a1, a2, b0, b1, b2, dim):
 @njit
 def _invert_or_identity(T, i, dim):
     """T_i <- T_i^-1 for a symmetric T_i, or the identity where det T_i < 0.1 (near
-    singular, e.g. a lone particle or a line of particles)."""
+    singular, e.g. a lone particle or a line of particles). True where it inverted."""
     if dim == 2:
         T[i, 2, 2] = 1.0
     m00, m01, m02 = T[i, 0, 0], T[i, 0, 1], T[i, 0, 2]
@@ -186,7 +192,7 @@ def _invert_or_identity(T, i, dim):
         for a in range(3):
             for b in range(3):
                 T[i, a, b] = 1.0 if a == b else 0.0
-        return
+        return False
     inv = 1.0 / det
     T[i, 0, 0] = c00 * inv
     T[i, 0, 1] = T[i, 1, 0] = c01 * inv
@@ -194,14 +200,16 @@ def _invert_or_identity(T, i, dim):
     T[i, 1, 1] = (m00 * m22 - m02 * m02) * inv
     T[i, 1, 2] = T[i, 2, 1] = (m02 * m01 - m00 * m12) * inv
     T[i, 2, 2] = (m00 * m11 - m01 * m01) * inv
+    return True
 
 
 @pjit
 def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with_colour,
-                    minv, L, colour, fill):
+                    minv, L, own_gradient, colour, fill):
     """Before the pair pass, for the options that need every particle's gradient there:
-    L_i of each solid from its solid neighbours, minv_i = M_i^-1 (the identity unless
-    `correct`, for fluids, and where M_i is near singular), and, `with_colour`, for every
+    L_i of each solid from its neighbours of the same material, minv_i = M_i^-1 (the
+    identity unless `correct`, for fluids, and where M_i is near singular; `own_gradient`
+    is true where M_i was inverted, so L_i is the solid's own), and, `with_colour`, for every
     particle the gradient of each solid material m's colour function,
     colour_i,m = sum_j V_j grad_i W_ij over neighbours j of material m [1/m] (it points
     into that solid near its surface); for each solid, `fill`, the fraction of its kernel
@@ -222,6 +230,7 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
                 minv[i, a, b] = 0.0
                 L[i, a, b] = 0.0
         solid_i = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+        own_gradient[i] = False
         if not (solid_i or with_colour):
             _invert_or_identity(minv, i, dim)
             continue
@@ -229,11 +238,12 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
             j = nbr[i, k]
             if table[mat[j], P.STRENGTH] == P.STRENGTH_NONE:
                 continue
+            same = mat[j] == mat[i]
             dx0 = x[i, 0] - x[j, 0]
             dx1 = x[i, 1] - x[j, 1]
             dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
             q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
-            if with_colour and q < SUPPORT and mat[j] == mat[i]:
+            if with_colour and q < SUPPORT and same:
                 own += mass[j] / rho[j]
             g = -mass[j] / rho[j] * f_norm * shape_f(kid, q)
             if g == 0.0:
@@ -242,19 +252,22 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
                 colour[i, mat[j], 0] -= g * dx0
                 colour[i, mat[j], 1] -= g * dx1
                 colour[i, mat[j], 2] -= g * dx2
-            if not solid_i:
+            if not (solid_i and same):
                 continue
             _add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
                        v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
             if correct:
                 _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
         fill[i] = (own + mass[i] / rho[i]) / support if solid_i and with_colour else 0.0
-        _invert_or_identity(minv, i, dim)
+        own_gradient[i] = _invert_or_identity(minv, i, dim) and correct and solid_i
         if correct and solid_i:
+            # where its own particles do not span M_i (a grain of one or two particles)
+            # they resolve no strain: L_i = 0
             for a in range(3):
                 r0, r1, r2 = L[i, a, 0], L[i, a, 1], L[i, a, 2]
                 for b in range(3):
-                    L[i, a, b] = r0 * minv[i, 0, b] + r1 * minv[i, 1, b] + r2 * minv[i, 2, b]
+                    L[i, a, b] = (r0 * minv[i, 0, b] + r1 * minv[i, 1, b]
+                                  + r2 * minv[i, 2, b]) if own_gradient[i] else 0.0
 
 
 @njit
@@ -268,7 +281,8 @@ def _ipow(x, n):
 @pjit
 def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                av_alpha, av_beta, av_interface, w_dx, as_exp, correct, hourglass,
-               gradients_given, minv, L, colour, fill, drho, acc, de, de_visc, de_art):
+               gradients_given, minv, L, own_gradient, colour, fill, drho, acc, de, de_visc,
+               de_art):
     """One pass over all pairs: continuity (+ diffusion), L of solids (unless
     `gradients_given` by solid_gradients), momentum, energy. With `correct`, solid-solid
     pairs use the corrected gradient minv_i grad_i W_ij for L, the stress forces and (as
@@ -326,7 +340,8 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             vol_j = vol[j]
             if delta > 0.0 and mat[j] == mi:
                 diffusion += vol_j * (rho[j] - rho_i) * F
-            both_solid = solid_i and solid[j]
+            # one continuum: two solid particles of one material (other pairs meet by contact)
+            both_solid = solid_i and solid[j] and mat[j] == mi
             if both_solid and correct:
                 # corrected pair directions minv x_ij
                 bi0 = minv[i, 0, 0] * dx0 + minv[i, 0, 1] * dx1 + minv[i, 0, 2] * dx2
@@ -339,7 +354,7 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 bi0, bi1, bi2, bj0, bj1, bj2 = dx0, dx1, dx2, dx0, dx1, dx2
             if both_solid and not gradients_given:
                 _add_outer(L, i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
-            if not (solid_i and correct):
+            if not own_gradient[i]:
                 div += vol_j * vr * F
             inv_rr = inv_rho_i * inv_rho[j]
             # the viscosity acts on the approach vr_av, along (u0, u1, u2)
@@ -411,8 +426,8 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             a2 += scale * f2
             dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
             dvi += 0.5 * mass[j] * visc * vr_av * F
-        if solid_i and correct:
-            div = -(L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2])   # corrected, solid neighbours
+        if own_gradient[i]:
+            div = -(L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2])   # corrected, own material
         drho[i] = rho_i * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
         acc[i, 0] = a0
         acc[i, 1] = a1

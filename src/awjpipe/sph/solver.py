@@ -148,6 +148,7 @@ class Solver:
         self.ds = np.zeros((n, 3, 3))
         self.L = np.zeros((n, 3, 3))
         self.minv = np.zeros((n, 3, 3))   # kernel-correction matrices (sph.gradient_correction)
+        self.own_gradient = np.zeros(n, np.bool_)   # where minv is the solid's own M^-1
         # each solid material's colour gradient [1/m] (sph.interface_viscosity)
         self.colour = np.zeros((n, len(self.materials), 3))
         self.fill = np.zeros(n)
@@ -197,12 +198,12 @@ class Solver:
         if given:
             solid_gradients(pt.x, pt.v, pt.mass, pt.rho, pt.mat, self.nbr, self.nnb, self.table,
                             self.kid, self.h, correct, with_colour, self.minv, self.L,
-                            self.colour, self.fill)
+                            self.own_gradient, self.colour, self.fill)
         pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
                    self.nnb, self.table, self.kid, self.h, num.av_alpha, num.av_beta,
                    interface, self.w_dx, num.artificial_stress_exponent, correct,
-                   num.hourglass, given, self.minv, self.L, self.colour, self.fill, self.drho,
-                   self.acc, self.de, self.de_visc, self.de_art)
+                   num.hourglass, given, self.minv, self.L, self.own_gradient, self.colour,
+                   self.fill, self.drho, self.acc, self.de, self.de_visc, self.de_art)
         deviatoric_rates(self.table, pt.mat, pt.s, self.L, self.ds, pt.eps_rate)
         self.acc[pt.kinematic] = 0.0
 
