@@ -10,7 +10,7 @@ from awjpipe.cli import run_scene
 # the kernel-corrected formulation with hourglass damping (README, "Kernel-corrected solids")
 CORRECTED = ["sph=corrected"]
 # ... with a frictionless water-solid viscosity (README, "Water sliding over the coating")
-FRICTIONLESS = [*CORRECTED, "sph.interface_viscosity=normal"]
+FRICTIONLESS = ["sph=corrected_frictionless"]
 
 
 def _run(compose, tmp_path, overrides):
