@@ -12,7 +12,7 @@ from awjpipe.config.compose import compose_config
 FIDELITY = str(config.get("fidelity", "standard"))
 SEEDS = [int(s) for s in str(config.get("seeds", "1")).split(",")]
 SCENES = str(config.get(
-    "verification", "water_hammer,elastic_bar,oscillating_plate,rings,jh2_point,slip")).split(",")
+    "verification", "water_hammer,elastic_bar,oscillating_plate,rings,jh2_point,slip,spall")).split(",")
 PLAN = plan(FIDELITY, SEEDS)
 ANALYSIS = compose_config([f"fidelity={FIDELITY}"])["analysis"]
 ROOT = str(config.get("out", "results"))

@@ -143,6 +143,13 @@ def test_editing_the_3d_duration_reruns_only_the_3d_run(pipeline):
     assert jobs == {"setup": 1, "simulate": 1, "profiles": 1, "pit_top_view": 1, "all": 1}
 
 
+def test_editing_one_verification_scene_reruns_only_that_scene(pipeline):
+    _, cfg = pipeline
+    jobs = plan_after_edit(cfg, "src/awjpipe/scenes/jh2_point.py",
+                           lambda text: text + b"# edited by test\n")
+    assert jobs == {"verify": 1, "verification_summary": 1, "all": 1}
+
+
 def test_editing_the_analysis_reruns_no_simulation(pipeline):
     _, cfg = pipeline
     jobs = plan_after_edit(cfg, "conf/analysis/default.yaml",
@@ -155,6 +162,6 @@ def test_editing_the_analysis_reruns_no_simulation(pipeline):
 def test_default_dry_run_lists_every_target(tmp_path):
     text = snakemake("all", "-n", "--config", f"out={tmp_path}")
     jobs = planned_jobs(text)
-    assert jobs["simulate"] == 6 and jobs["verify"] == 6 and jobs["setup"] == 6
+    assert jobs["simulate"] == 6 and jobs["verify"] == 7 and jobs["setup"] == 6
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text

@@ -97,3 +97,37 @@ def test_two_touching_one_particle_grains_resolve_no_strain_when_corrected(mater
     assert np.abs(plain.L[:, 0, 0]).min() > 1e7      # 1/s
     assert np.abs(corrected.L).max() == 0.0
     assert not corrected.own_gradient.any()
+
+
+def _pressed_blocks(material, correct, one_body):
+    """Two 20 x 8 ZrO2 blocks stacked flush, both at one uniform compression (0.1 %,
+    p = 131 MPa), as one material or as two bodies of the same constants."""
+    lower, upper = material("zro2"), material("zro2")
+    rho = 1.001 * lower.density
+    blocks = [lattice([-10 * DX, -8 * DX], [10 * DX, 0.0], DX),
+              lattice([-10 * DX, 0.0], [10 * DX, 8 * DX], DX)]
+    pt = Particles.concatenate([Particles.create(b, [0.0, 0.0], rho * DX * DX, rho,
+                                                 0 if one_body else k)
+                                for k, b in enumerate(blocks)])
+    solver = Solver(pt, [lower] if one_body else [lower, upper], DX,
+                    Numerics(gradient_correction=correct))
+    solver.rates()
+    x = solver.particles.x
+    contact_rows = (np.abs(x[:, 1]) < 2 * DX) & (np.abs(x[:, 0]) < 5 * DX)
+    return solver, contact_rows
+
+
+@pytest.mark.parametrize("correct", [False, True], ids=["plain", "corrected"])
+def test_a_uniform_stress_across_a_contact_exerts_no_force_on_it(material, correct):
+    """A uniform pressure is an equilibrium wherever two bodies touch, as inside one:
+    the rows either side of the contact do not accelerate (the free top and bottom
+    faces do). With M_i over its own material only (commit 3b151d8), B_i amplified each
+    surface's own stress force under the correction and the rows flew apart at
+    1.1e9 m/s^2, a third of the free faces' 3.5e9."""
+    one, rows = _pressed_blocks(material, correct, one_body=True)
+    two, _ = _pressed_blocks(material, correct, one_body=False)
+    free_face = np.abs(one.acc[:, 1]).max()
+    assert free_face > 1e9         # m/s^2: p / (rho dx) = 2.2e9, the free faces pushed out
+    assert np.abs(one.acc[rows]).max() < 1e-6 * free_face
+    assert np.abs(two.acc[rows]).max() < 1e-6 * free_face
+    assert np.abs(two.drho[rows]).max() == 0.0   # at rest: no compression rate

@@ -6,6 +6,7 @@ import json
 import pytest
 
 from awjpipe.cli import run_scene
+from awjpipe.config.checks import ConfigError
 
 # the kernel-corrected formulation with hourglass damping (README, "Kernel-corrected solids")
 CORRECTED = ["sph=corrected"]
@@ -98,3 +99,41 @@ def test_slip_leaves_the_block_unloaded_default_numerics(compose, tmp_path):
     "the pair viscosity's friction: 6.7 q peak stress (no damage) with sph=corrected"))
 def test_slip_leaves_the_block_unloaded_corrected_numerics(compose, tmp_path):
     assert _slip_passes(compose, tmp_path, CORRECTED)
+
+
+# the AWJ scene's one-particle grain: alumina with pressure only, and no tension
+PRESSURE_ONLY_ALUMINA = ["scene.flyer=abrasive", "scene.materials.abrasive.strength=none",
+                         "+scene.materials.abrasive.pressure_cutoff=0.0"]
+
+
+@pytest.mark.parametrize("numerics", [[], FRICTIONLESS], ids=["default", "corrected_frictionless"])
+@pytest.mark.parametrize("flyer, c_flyer, rho_flyer", [
+    ([], 6641.0, 5850.0), (PRESSURE_ONLY_ALUMINA, 9003.0, 3420.0),
+], ids=["zro2", "pressure_only_alumina"])
+def test_spall_plate_impact(compose, tmp_path, numerics, flyer, c_flyer, rho_flyer):
+    """A 200 um flyer strikes a 600 um ZrO2 target at 50 m/s as a separate body: the
+    stress crosses the contact at the impedance match (0.97 GPa ZrO2 on ZrO2, the
+    acoustic v Z_f Z_t / (Z_f + Z_t) to 0.5 %), the rear face reaches twice the
+    particle speed, and JH-2 fractures only where the reflected tension meets the
+    pulse's tail, d c_t / c_f below the rear face. Under sph=corrected with M_i over
+    the own material only, the ZrO2 flyer's stress crossed 30 % low."""
+    m = _run(compose, tmp_path, ["scene=spall", *flyer, *numerics])
+    z_f, z_t = rho_flyer * c_flyer, 5850.0 * 6641.0
+    assert m["impact_stress"]["target"] == pytest.approx(50.0 * z_f * z_t / (z_f + z_t), rel=1e-2)
+    assert m["impact_stress"]["rel_error"] <= 0.05
+    assert m["rear_face_speed"]["rel_error"] <= 0.05
+    assert abs(m["spall_plane_depth"]["measured"] - 200e-6 * 6641.0 / c_flyer) <= 2 * 10e-6
+    assert m["fractured_without_tension"]["measured"] == 0
+
+
+@pytest.mark.parametrize("overrides, key", [
+    (["scene.speed=200"], "scene.speed"),
+    (["scene.flyer=abrasive", "scene.materials.abrasive.density=8000.0"],
+     "scene.materials.abrasive"),
+    (["scene.materials.zro2.strength=elastic"], "scene.materials.zro2.strength"),
+])
+def test_spall_refuses_what_its_closed_form_does_not_cover(compose, tmp_path, overrides, key):
+    """An impact above the HEL, a flyer of higher impedance than the target (it would
+    not leave after one reverberation), a target that cannot spall."""
+    with pytest.raises(ConfigError, match=key):
+        run_scene(compose(["scene=spall", *overrides]), tmp_path)

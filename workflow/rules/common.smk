@@ -6,8 +6,19 @@ from pathlib import Path
 
 from awjpipe.workflow import study_plan
 
-SIM_CODE = sorted(glob.glob("src/awjpipe/sph/*.py") + glob.glob("src/awjpipe/materials/*.py")
-                  + glob.glob("src/awjpipe/scenes/*.py") + glob.glob("src/awjpipe/io/*.py"))
+# A run depends on the SPH core, the materials, the I/O and its own scene's modules, so
+# a change to one verification scene reruns that scene alone.
+CORE_CODE = sorted(glob.glob("src/awjpipe/sph/*.py") + glob.glob("src/awjpipe/materials/*.py")
+                   + glob.glob("src/awjpipe/io/*.py")) + [
+    "src/awjpipe/scenes/common.py", "src/awjpipe/scenes/geometry.py"]
+SCENE_MODULES = {"awj": ["awj", "inlet", "outflow"]}
+
+
+def scene_code(scene):
+    return CORE_CODE + [f"src/awjpipe/scenes/{m}.py" for m in SCENE_MODULES.get(scene, [scene])]
+
+
+AWJ_CODE = scene_code("awj")
 ANALYSIS_CODE = [f"src/awjpipe/analysis/{m}.py" for m in ("profiles", "stages", "zeng_kim", "fits")]
 PLOT_CODE = ["src/awjpipe/plots/figures.py"]
 FIGURE_NAMES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration",
@@ -36,6 +47,15 @@ def STUDY():
 
 def study_points(wildcards=None):
     return [f"{STUDY_OUT}/points/{p['run_id']}.json" for p in STUDY()["points"]]
+
+
+def study_check_code(wildcards):
+    """The code of the scene that a study check runs (every scene's where it names none)."""
+    overrides = STUDY()["verification"][wildcards.check]["overrides"]
+    scenes = [o.split("=", 1)[1] for o in overrides if o.startswith("scene=")]
+    if scenes:
+        return scene_code(scenes[-1])
+    return CORE_CODE + sorted(glob.glob("src/awjpipe/scenes/*.py"))
 
 
 def study_checks(wildcards=None):

@@ -15,7 +15,7 @@ rule setup:
 rule simulate:
     input:
         config=f"{OUT}/runs/{{run}}/config.yaml",
-        code=SIM_CODE,
+        code=AWJ_CODE,
     output:
         run=f"{OUT}/runs/{{run}}/run.json",
         particles=f"{OUT}/runs/{{run}}/particles.h5",
@@ -35,7 +35,7 @@ rule simulate:
 
 rule verify:
     input:
-        code=SIM_CODE,
+        code=lambda w: scene_code(w.scene),
         config="conf/scene/{scene}.yaml",
     output:
         f"{ROOT}/verification/{{scene}}/metrics.json",

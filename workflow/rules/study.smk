@@ -22,7 +22,7 @@ rule study_setup:
 rule study_run:
     input:
         config=f"{STUDY_OUT}/configs/{{run}}.yaml",
-        code=SIM_CODE,
+        code=AWJ_CODE,
     output:
         directory(f"{STUDY_OUT}/runs/{{run}}"),
     threads: 2
@@ -58,7 +58,7 @@ rule study_point:
 
 rule study_verify:
     input:
-        code=SIM_CODE,
+        code=study_check_code,
     output:
         f"{STUDY_OUT}/verification/{{check}}/metrics.json",
     params:

@@ -1,7 +1,7 @@
 """Scenes runnable as `awjpipe-run scene=<name>`; each `run(cfg, outdir)` returns
 the metrics that the CLI writes to metrics.json."""
 
-from awjpipe.scenes import (awj, elastic_bar, jh2_point, oscillating_plate, rings, slip,
+from awjpipe.scenes import (awj, elastic_bar, jh2_point, oscillating_plate, rings, slip, spall,
                             water_hammer)
 
 SCENES = {
@@ -11,5 +11,6 @@ SCENES = {
     "rings": rings.run,
     "jh2_point": jh2_point.run,
     "slip": slip.run,
+    "spall": spall.run,
     "awj": awj.run,
 }

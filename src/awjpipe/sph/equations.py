@@ -6,8 +6,10 @@ uses its own density; e.g. Monaghan 2005, Colagrossi & Landrini 2003):
 over all neighbours. A fluid sliding over a solid then puts its tangential velocity
 jump, which is not the solid's strain, into the solid's density rate (the `slip` scene);
 sph.gradient_correction takes a solid's continuity from its own material instead (as
--tr L, where M_i below is invertible; a lone particle, e.g. a one-particle grain, keeps
-the form above).
+-tr L, where its own particles span M_i below; a lone particle, e.g. a one-particle
+grain, keeps the form above), plus the corrected form of the above over the neighbours
+of other solid bodies: their approach is the contact's compression, which neither
+body's own L sees.
 delta-SPH density diffusion within one fluid (Molteni & Colagrossi 2009):
   + delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) x_ji / r^2
 Velocity gradient of solids, from neighbours of the same material only (a fluid
@@ -16,17 +18,21 @@ separate body: with L over all solids the coating's strain rate saw an alumina g
 2h away, before it struck, and that alone fractured ZrO2 under elastic grains):
   L_i = sum_j V_j (v_j - v_i) (x) B_i grad_i W_ij
 Two solids of different materials meet by contact: pressure, both deviatoric stresses
-and the viscosity, through the uncorrected gradient.
+and the viscosity (with sph.gradient_correction, through the corrected gradient below).
 Momentum with the full Cauchy stress sigma = -p I + s, Monaghan (1992) viscosity
 Pi_ij and the Gray-Monaghan-Swift (2001) artificial stress R:
   dv_i/dt = sum_j m_j [(sigma_i B_i + sigma_j B_j)/(rho_i rho_j) - Pi_ij I
                        + (R_i + R_j) f_ij^n] . grad_i W_ij,  f_ij = W(r)/W(dx)
 B = I is standard SPH. With sph.gradient_correction, B_i = M_i^-1,
-M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over neighbours of its material (Randles &
+M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over its solid neighbours (Randles &
 Libersky 1996; Bonet & Lok 1999), in L, in the stress forces within a solid and in the solids'
 continuity (as -rho tr L): L is then exact for a linear velocity field up to a free
 surface, and, as the forces are the same corrected operator, the work they do is
-exactly the stress power sum_i V_i sigma_i : L_i (energy stays closed).
+exactly the stress power sum_i V_i sigma_i : L_i (energy stays closed). M_i spans the
+solids of every body, and the contact's forces and compression use B_i too, so two
+bodies pressed together at one stress are in equilibrium as one body is; only L, the
+strain rate, stays each body's own. (With M_i over its own material and the contact
+uncorrected, the `spall` scene's impact stress crossed the contact 31 % low.)
 sph.hourglass = zeta damps, between solid particles, the relative velocity that the
 mean gradient does not explain (the zero-energy modes the collocated gradient cannot
 see), as a Morris-type viscosity nu = zeta c h on the residual; the idea of penalising
@@ -177,6 +183,13 @@ def _add_outer(T, i, g, a0, a1, a2, b0, b1, b2, dim):
 
 
 @njit
+def _set_identity(T, i):
+    for a in range(3):
+        for b in range(3):
+            T[i, a, b] = 1.0 if a == b else 0.0
+
+
+@njit
 def _invert_or_identity(T, i, dim):
     """T_i <- T_i^-1 for a symmetric T_i, or the identity where det T_i < 0.1 (near
     singular, e.g. a lone particle or a line of particles). True where it inverted."""
@@ -189,9 +202,7 @@ def _invert_or_identity(T, i, dim):
     c02 = m01 * m12 - m02 * m11
     det = m00 * c00 + m01 * c01 + m02 * c02
     if det < 0.1:
-        for a in range(3):
-            for b in range(3):
-                T[i, a, b] = 1.0 if a == b else 0.0
+        _set_identity(T, i)
         return False
     inv = 1.0 / det
     T[i, 0, 0] = c00 * inv
@@ -205,11 +216,12 @@ def _invert_or_identity(T, i, dim):
 
 @pjit
 def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with_colour,
-                    minv, L, own_gradient, colour, fill):
+                    minv, m_own, L, own_gradient, colour, fill):
     """Before the pair pass, for the options that need every particle's gradient there:
-    L_i of each solid from its neighbours of the same material, minv_i = M_i^-1 (the
-    identity unless `correct`, for fluids, and where M_i is near singular; `own_gradient`
-    is true where M_i was inverted, so L_i is the solid's own), and, `with_colour`, for every
+    L_i of each solid from its neighbours of the same material, minv_i = M_i^-1 over its
+    solid neighbours (the identity unless `correct`, for fluids, and where M_i over its own
+    material, in the scratch `m_own`, is near singular; `own_gradient` is true where it is
+    not, so L_i is the solid's own), and, `with_colour`, for every
     particle the gradient of each solid material m's colour function,
     colour_i,m = sum_j V_j grad_i W_ij over neighbours j of material m [1/m] (it points
     into that solid near its surface); for each solid, `fill`, the fraction of its kernel
@@ -228,6 +240,7 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
         for a in range(3):
             for b in range(3):
                 minv[i, a, b] = 0.0
+                m_own[i, a, b] = 0.0
                 L[i, a, b] = 0.0
         solid_i = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
         own_gradient[i] = False
@@ -252,14 +265,24 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
                 colour[i, mat[j], 0] -= g * dx0
                 colour[i, mat[j], 1] -= g * dx1
                 colour[i, mat[j], 2] -= g * dx2
-            if not (solid_i and same):
+            if not solid_i:
                 continue
+            if correct:
+                # M over every solid neighbour: where another body touches, it fills the support
+                _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
+            if not same:
+                continue
+            if correct:
+                _add_outer(m_own, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
             _add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
                        v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
-            if correct:
-                _add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
         fill[i] = (own + mass[i] / rho[i]) / support if solid_i and with_colour else 0.0
-        own_gradient[i] = _invert_or_identity(minv, i, dim) and correct and solid_i
+        # a gradient of its own needs its own particles to span M (not a grain of one or two)
+        own_gradient[i] = correct and solid_i and _invert_or_identity(m_own, i, dim)
+        if own_gradient[i]:
+            _invert_or_identity(minv, i, dim)
+        else:
+            _set_identity(minv, i)
         if correct and solid_i:
             # where its own particles do not span M_i (a grain of one or two particles)
             # they resolve no strain: L_i = 0
@@ -342,7 +365,8 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 diffusion += vol_j * (rho[j] - rho_i) * F
             # one continuum: two solid particles of one material (other pairs meet by contact)
             both_solid = solid_i and solid[j] and mat[j] == mi
-            if both_solid and correct:
+            contact = solid_i and solid[j] and mat[j] != mi
+            if (both_solid or contact) and correct:
                 # corrected pair directions minv x_ij
                 bi0 = minv[i, 0, 0] * dx0 + minv[i, 0, 1] * dx1 + minv[i, 0, 2] * dx2
                 bi1 = minv[i, 1, 0] * dx0 + minv[i, 1, 1] * dx1 + minv[i, 1, 2] * dx2
@@ -356,6 +380,9 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 _add_outer(L, i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
             if not own_gradient[i]:
                 div += vol_j * vr * F
+            elif contact:
+                # the approach of another solid body: the contact's compression
+                div += vol_j * (dv0 * bi0 + dv1 * bi1 + dv2 * bi2) * F
             inv_rr = inv_rho_i * inv_rho[j]
             # the viscosity acts on the approach vr_av, along (u0, u1, u2)
             u0, u1, u2, vr_av = dx0, dx1, dx2, vr
@@ -427,7 +454,7 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
             dei -= 0.5 * scale * (dv0 * f0 + dv1 * f1 + dv2 * f2)
             dvi += 0.5 * mass[j] * visc * vr_av * F
         if own_gradient[i]:
-            div = -(L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2])   # corrected, own material
+            div -= L[i, 0, 0] + L[i, 1, 1] + L[i, 2, 2]   # corrected, own body's velocities
         drho[i] = rho_i * div - 2.0 * delta * h * table[mi, P.C_REF] * diffusion
         acc[i, 0] = a0
         acc[i, 1] = a1

@@ -148,7 +148,8 @@ class Solver:
         self.ds = np.zeros((n, 3, 3))
         self.L = np.zeros((n, 3, 3))
         self.minv = np.zeros((n, 3, 3))   # kernel-correction matrices (sph.gradient_correction)
-        self.own_gradient = np.zeros(n, np.bool_)   # where minv is the solid's own M^-1
+        self.m_own = np.zeros((n, 3, 3))  # scratch: M over a solid's own material only
+        self.own_gradient = np.zeros(n, np.bool_)   # where that spans, so L is the solid's own
         # each solid material's colour gradient [1/m] (sph.interface_viscosity)
         self.colour = np.zeros((n, len(self.materials), 3))
         self.fill = np.zeros(n)
@@ -197,7 +198,7 @@ class Solver:
         given = correct or num.hourglass > 0.0 or with_colour
         if given:
             solid_gradients(pt.x, pt.v, pt.mass, pt.rho, pt.mat, self.nbr, self.nnb, self.table,
-                            self.kid, self.h, correct, with_colour, self.minv, self.L,
+                            self.kid, self.h, correct, with_colour, self.minv, self.m_own, self.L,
                             self.own_gradient, self.colour, self.fill)
         pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
                    self.nnb, self.table, self.kid, self.h, num.av_alpha, num.av_beta,
