@@ -16,7 +16,8 @@ standoff: 400.0e-6         # m, inlet plane to impact point along the jet axis (
                            # diameters: the inlet must lie outside the stagnation zone)
 prefill_gap: 20.0e-6       # m: at t = 0 the jet column already reaches this close to the
                            # surface (null: it starts at the inlet and flies the standoff)
-abrasive_size: 1           # abrasive diameter in particle spacings (1 = one particle)
+abrasive_size: 1           # abrasive diameter in particle spacings (1 = one particle; a
+                           # resolved grain wants scene.materials.abrasive.strength=elastic)
 seed: 1                    # abrasive placement; same seed, same run, bit for bit
 initial_damage: 0.0        # JH-2 damage D of the coating at t = 0 (1 = already fractured)
 pit_width: 0.0             # m, a pre-cut trench in the coating (0 = flat surface) ...

@@ -16,6 +16,7 @@ verification:
   elastic_bar: [scene=elastic_bar]
   water_hammer_zro2: [scene=water_hammer, scene.target=zro2]
   slip: [scene=slip]
+  spall: [scene=spall]
 variants:
   # spacing (Richardson extrapolation over 10 / 5 / 2.5 um)
   dx_20um: {ladder: spacing, overrides: [fidelity.dx=20.0e-6]}

@@ -96,3 +96,43 @@ def test_outflow_books_every_particle_that_leaves(material):
     assert abs(box.mass_out["water"] + p.mass.sum() - m0) <= 1e-12 * m0
     assert box.history and box.history[-1][1] == box.mass_out["water"]
     assert np.all((p.x >= box.lo) & (p.x <= box.hi))
+
+
+def _components(cells):
+    """Connected groups (4-neighbour) of a set of integer 2D cells."""
+    left, groups = set(cells), []
+    while left:
+        stack, group = [left.pop()], []
+        while stack:
+            c = stack.pop()
+            group.append(c)
+            for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                n = (c[0] + d[0], c[1] + d[1])
+                if n in left:
+                    left.remove(n)
+                    stack.append(n)
+        groups.append(group)
+    return groups
+
+
+@pytest.mark.parametrize("size, cells_per_grain", [(3, 9), (5, 21)])
+def test_resolved_grains_leave_whole_and_apart(size, cells_per_grain):
+    """Grains of `size` spacings: every abrasive group the inlet emits is one lattice
+    disc of that diameter, never touching another, and the abrasive fraction is the
+    concentration's to within the draw's noise at 1 %."""
+    inlet = JetInlet(dim=2, dx=DX, speed=300.0, diameter=200e-6, angle_deg=90.0,
+                     standoff=60e-6, concentration=0.01, seed=5, water=(0, 1000.0),
+                     abrasive=(1, 3420.0), first_pid=0, grain_size=size)
+    emitted = [inlet.emit(k * DX / 300.0) for k in range(3000)]   # a layer each
+    n = sum(e.n for e in emitted)
+    # at 90 deg the cross-section runs along x: integer (cross, layer) cells
+    cells = {(int(round(xc / DX + 10.5)), k) for k, e in enumerate(emitted)
+             for xc in e.x[e.mat == 1, 0]}
+    groups = _components(cells)
+    assert len(groups) > 10
+    for g in groups:
+        g = np.array(g)
+        assert len(g) == cells_per_grain
+        assert (np.ptp(g, axis=0) == size - 1).all()
+    grains_expected = 0.01 * n / cells_per_grain
+    assert abs(len(groups) - grains_expected) < 4 * math.sqrt(grains_expected)

@@ -114,11 +114,19 @@ def test_case_a_and_3d_complete(compose, tmp_path):
     ("fidelity.dim=4", "fidelity.dim"),
     ("fidelity.wall_layers=2", "fidelity.wall_layers"),
     ("+fidelity.resolution=3", "fidelity.resolution"),   # '+' adds past the schema
+    ("scene.abrasive_size=0", "scene.abrasive_size"),
+    ("scene.abrasive_size=50", "scene.abrasive_size"),    # wider than the nozzle (40)
 ])
 def test_bad_awj_config_names_the_key(compose, tmp_path, override, key):
     with pytest.raises(ConfigError, match=f"^{key}:"):
         run_scene(compose(["case=B", override]), tmp_path)
     assert not (tmp_path / "particles.h5").exists() and not (tmp_path / "run.json").exists()
+
+
+def test_a_lead_grain_is_one_particle(compose, tmp_path):
+    with pytest.raises(ConfigError, match="^scene.lead_abrasive:"):
+        run_scene(compose(["case=B", "scene.lead_abrasive=true", "scene.abrasive_size=3"]),
+                  tmp_path)
 
 
 @pytest.mark.parametrize("override", ["scene.angel=30",

@@ -38,7 +38,7 @@ class AWJSceneSchema:
     nozzle_diameter: float = 200.0e-6
     standoff: float = 400.0e-6     # m
     prefill_gap: Optional[float] = 20.0e-6  # m; None: the jet starts at the inlet
-    abrasive_size: int = 1         # particle spacings
+    abrasive_size: int = 1         # grain diameter in particle spacings (1: one particle)
     seed: int = 1
     initial_damage: float = 0.0    # D of the coating at t = 0
     pit_width: float = 0.0         # m, pre-cut trench (0: none)

@@ -69,9 +69,12 @@ def read_config(cfg):
         "outflow_margin": number(fid, "outflow_margin", "fidelity", low=1, default=5),
         "outflow_every": integer(fid, "outflow_every", "fidelity", low=1, default=10),
     }
-    if number(scene, "abrasive_size", "scene", low=1, high=1, default=1) != 1:
-        raise ConfigError("scene.abrasive_size: allowed [1, 1] (one particle per abrasive; "
-                          "clusters are not implemented yet)")
+    s["abrasive_size"] = integer(scene, "abrasive_size", "scene", low=1,
+                                 high=max(int(round(s["nozzle_diameter"] / s["dx"])), 1),
+                                 default=1)
+    if s["abrasive_size"] > 1 and s["lead_abrasive"]:
+        raise ConfigError("scene.lead_abrasive: allowed only with scene.abrasive_size 1 "
+                          f"(one-particle grains), got size {s['abrasive_size']}")
     for key in ("nozzle_diameter", "block_depth"):
         if s[key] / s["dx"] < 3:
             where = "scene" if key == "nozzle_diameter" else "fidelity"
@@ -144,7 +147,8 @@ def run(cfg, outdir):
                      concentration=s["concentration"], seed=s["seed"],
                      water=(WATER, mats[WATER].density),
                      abrasive=(ABRASIVE, mats[ABRASIVE].density), first_pid=coating.n,
-                     prefill_gap=s["prefill_gap"], lead_abrasive=s["lead_abrasive"])
+                     prefill_gap=s["prefill_gap"], lead_abrasive=s["lead_abrasive"],
+                     grain_size=s["abrasive_size"])
     margin = s["outflow_margin"] * dx
     half = 0.5 * s["block_width"] + s["wall_layers"] * dx + margin
     top = float(inlet.centre[-1] + np.abs(inlet.cross_section[:, -1]).max()) + margin
@@ -236,7 +240,7 @@ def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_
         "particle_steps_per_s": solver.particle_steps / wall if wall > 0 else 0.0,
         "simulated_duration_s": s["duration"],
         "seed": s["seed"], "angle_deg": s["angle"], "concentration": s["concentration"],
-        "dim": s["dim"], "dx_m": s["dx"],
+        "dim": s["dim"], "dx_m": s["dx"], "abrasive_diameter_m": s["abrasive_size"] * s["dx"],
         "mass_in_kg": booked_in, "mass_in_domain_kg": in_domain,
         "mass_out_kg": dict(outflow.mass_out), "mass_balance_rel_error": balance,
         "eroded_coating_mass_kg": outflow.mass_out["zro2"],

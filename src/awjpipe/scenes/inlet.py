@@ -22,18 +22,29 @@ An abrasive particle has the volume of one particle (diameter ~ dx). With
 `lead_abrasive`, the particle of the first (front) layer nearest the jet axis is an
 abrasive particle whatever the draw: a grain whose impact point is known, for the
 edge-strike test.
+
+A resolved grain (`grain_size` k > 1 spacings) is the disc (2D) or ball (3D) of lattice
+cells within k/2 of its centre, spanning k consecutive layers: at each layer every
+cell whose grain would fit inside the nozzle and keep a cell of water from every other
+grain (two grains of one material touching would be one body) starts one with
+probability concentration x cells / (cells per grain x such anchors). Grains refused
+for want of room make the emitted fraction fall short of `concentration` as it grows
+(the counts are booked). A grain cell the back pressure keeps from being emitted is
+lost, as a water particle is.
 """
 
 import math
 
 import numpy as np
 
+from awjpipe.config.checks import ConfigError
 from awjpipe.sph.particles import Particles
 
 
 class JetInlet:
     def __init__(self, *, dim, dx, speed, diameter, angle_deg, standoff, concentration, seed,
-                 water, abrasive, first_pid, min_gap=0.7, prefill_gap=None, lead_abrasive=False):
+                 water, abrasive, first_pid, min_gap=0.7, prefill_gap=None, lead_abrasive=False,
+                 grain_size=1):
         a = math.radians(angle_deg)
         up = dim - 1
         self.direction = np.zeros(dim)
@@ -47,17 +58,22 @@ class JetInlet:
         offsets = (np.arange(m) + 0.5) * dx - 0.5 * m * dx
         if dim == 2:
             self.cross_section = offsets[:, None] * normal[None, :]
+            cells = [(i,) for i in range(m)]
         else:
             side = np.zeros(3)
             side[1] = 1.0
             u, w = np.meshgrid(offsets, offsets, indexing="ij")
             keep = u**2 + w**2 < (0.5 * diameter) ** 2
             self.cross_section = (u[keep, None] * normal[None, :] + w[keep, None] * side[None, :])
+            iu, iw = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
+            cells = list(zip(iu[keep].tolist(), iw[keep].tolist()))
         self.dim, self.dx, self.speed = dim, dx, speed
         self.area = diameter if dim == 2 else math.pi * diameter**2 / 4.0
         self.concentration = concentration
         self.water, self.abrasive = water, abrasive   # (material index, density)
         self.rng = np.random.default_rng(seed)
+        self.grains = (_GrainSchedule(cells, grain_size, concentration, self.rng)
+                       if grain_size > 1 else None)
         # A pre-filled column: layers "emitted" before t = 0 already run from the inlet
         # to prefill_gap above the surface, so impact starts at once (no flight time).
         fill = standoff - prefill_gap if prefill_gap is not None else 0.0
@@ -83,19 +99,26 @@ class JetInlet:
             return None
         pos = np.concatenate([self.centre + self.cross_section + s * self.direction
                               for s in shifts])
+        if self.grains is not None:
+            grain_flags = np.concatenate([self.grains.next_layer() for _ in shifts])
         n_due = len(pos)
+        kept = np.arange(n_due)
         if existing is not None and len(existing):
             reach = self.min_gap + np.ptp(pos, axis=0) / 2
             mid = 0.5 * (pos.max(axis=0) + pos.min(axis=0))
             near = existing[np.all(np.abs(existing - mid) <= reach, axis=1)]
             if len(near):
                 d2 = ((pos[:, None, :] - near[None, :, :]) ** 2).sum(axis=-1).min(axis=1)
-                pos = pos[d2 >= self.min_gap**2]
+                kept = kept[d2 >= self.min_gap**2]
+                pos = pos[kept]
         self.skipped += n_due - len(pos)
         n = len(pos)
         if n == 0:
             return None
-        is_abrasive = self.rng.random(n) < self.concentration
+        if self.grains is None:
+            is_abrasive = self.rng.random(n) < self.concentration
+        else:
+            is_abrasive = grain_flags[kept]
         if self.lead_abrasive:
             rel = pos - self.centre
             along = rel @ self.direction
@@ -116,3 +139,53 @@ class JetInlet:
             self.count_in[name] += int(sel.sum())
         self.energy_in += 0.5 * float(mass.sum()) * self.speed**2
         return new
+
+
+class _GrainSchedule:
+    """Which cells of each successive layer belong to a resolved grain of k spacings."""
+
+    def __init__(self, cells, k, concentration, rng):
+        self.cells = cells
+        self.index = {c: n for n, c in enumerate(cells)}
+        half = 0.5 * (k - 1)
+        box = np.stack(np.meshgrid(*[np.arange(k)] * (len(cells[0]) + 1), indexing="ij"),
+                       axis=-1).reshape(-1, len(cells[0]) + 1)
+        # offsets (layer, cross-section cell...) from the box corner, within k/2 of the centre
+        self.shape = [tuple(o) for o in box if np.sum((o - half) ** 2) < (0.5 * k) ** 2]
+        steps = np.stack(np.meshgrid(*[np.arange(-1, 2)] * box.shape[1], indexing="ij"),
+                         axis=-1).reshape(-1, box.shape[1])
+        self.halo = sorted({tuple(np.add(o, d)) for o in self.shape for d in steps})
+        self.anchors = [c for c in cells if all(
+            tuple(a + b for a, b in zip(c, o[1:])) in self.index for o in self.shape)]
+        if not self.anchors:
+            raise ConfigError(f"scene.abrasive_size: a grain of {k} spacings does not fit "
+                              f"inside the nozzle's {len(cells)} cells")
+        self.p_start = min(1.0, concentration * len(cells) / (len(self.shape) * len(self.anchors)))
+        self.rng = rng
+        self.layer = 0
+        self.claimed = {}   # layer -> set of cross-section cells taken by grains
+        self.blocked = {}   # layer -> ... and the cells next to them
+
+    def _place(self, anchor, offsets):
+        return [(self.layer + o[0], tuple(a + b for a, b in zip(anchor, o[1:])))
+                for o in offsets]
+
+    def next_layer(self):
+        """Abrasive flags of the next layer's cells, starting new grains at random."""
+        draws = self.rng.random(len(self.anchors))
+        for anchor, draw in zip(self.anchors, draws):
+            if draw >= self.p_start:
+                continue
+            cells = self._place(anchor, self.shape)
+            if any(c in self.blocked.get(l, ()) for l, c in cells):
+                continue
+            for l, c in cells:
+                self.claimed.setdefault(l, set()).add(c)
+            for l, c in self._place(anchor, self.halo):
+                self.blocked.setdefault(l, set()).add(c)
+        taken = self.claimed.pop(self.layer, set())
+        self.blocked.pop(self.layer, None)
+        self.layer += 1
+        flags = np.zeros(len(self.cells), bool)
+        flags[[self.index[c] for c in taken]] = True
+        return flags
