@@ -182,7 +182,8 @@ class _GrainSchedule:
             for l, c in cells:
                 self.claimed.setdefault(l, set()).add(c)
             for l, c in self._place(anchor, self.halo):
-                self.blocked.setdefault(l, set()).add(c)
+                if l >= self.layer:   # the layer before is already emitted
+                    self.blocked.setdefault(l, set()).add(c)
         taken = self.claimed.pop(self.layer, set())
         self.blocked.pop(self.layer, None)
         self.layer += 1
