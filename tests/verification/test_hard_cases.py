@@ -107,7 +107,7 @@ def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, numerics):
         "draft, seeds 1 / 2); neither erodes; that damage is the numerics' (slip scene)"))),
     pytest.param("corrected_frictionless", marks=pytest.mark.xfail(strict=True, reason=(
         "measured: neither jet damages any coating at test fidelity (damage-weighted mass "
-        "0 and 0): one-particle grains leave ZrO2 intact with these numerics")))])
+        "0 and 0): pressure-only one-particle grains leave ZrO2 intact with these numerics")))])
 def test_water_only_jet_damages_less_than_with_abrasive(hard_run, numerics):
     water = hard_run("water_only", numerics)[1]
     abrasive = hard_run("normal_300", numerics)[1]

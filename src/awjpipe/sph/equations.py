@@ -32,7 +32,7 @@ exactly the stress power sum_i V_i sigma_i : L_i (energy stays closed). M_i span
 solids of every body, and the contact's forces and compression use B_i too, so two
 bodies pressed together at one stress are in equilibrium as one body is; only L, the
 strain rate, stays each body's own. (With M_i over its own material and the contact
-uncorrected, the `spall` scene's impact stress crossed the contact 31 % low.)
+uncorrected, the `spall` scene's impact stress crossed the contact 30 % low.)
 sph.hourglass = zeta damps, between solid particles, the relative velocity that the
 mean gradient does not explain (the zero-energy modes the collocated gradient cannot
 see), as a Morris-type viscosity nu = zeta c h on the residual; the idea of penalising
@@ -245,7 +245,7 @@ def solid_gradients(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with
         solid_i = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
         own_gradient[i] = False
         if not (solid_i or with_colour):
-            _invert_or_identity(minv, i, dim)
+            _set_identity(minv, i)
             continue
         for k in range(nnb[i]):
             j = nbr[i, k]
