@@ -6,6 +6,7 @@ drift per simulated microsecond), mass balance, penetrations and the pit metrics
 
     python benchmarks/hard_cases.py [--fidelity test] [--sph corrected_frictionless]
                                     [--cases normal_600 long_run]
+                                    [--set scene.materials.abrasive.strength=none]
 """
 
 import argparse
@@ -21,8 +22,8 @@ from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import CONF_DIR
 
 
-def measure(name, fidelity, numerics, root):
-    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}", f"sph={numerics}"])
+def measure(name, fidelity, numerics, root, extra=()):
+    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}", f"sph={numerics}", *extra])
     out = Path(root) / name
     run_scene(cfg, out)
     run = json.loads((out / "run.json").read_text())
@@ -49,9 +50,11 @@ def main():
     ap.add_argument("--sph", default="default", help="numerics: a conf/sph option")
     ap.add_argument("--cases", nargs="*",
                     default=sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml")))
+    ap.add_argument("--set", nargs="*", default=[], metavar="OVERRIDE",
+                    help="further Hydra overrides for every case")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as root:
-        rows = [measure(name, args.fidelity, args.sph, root) for name in args.cases]
+        rows = [measure(name, args.fidelity, args.sph, root, args.set) for name in args.cases]
     keys = list(rows[0])
     print("| " + " | ".join(keys) + " |")
     print("|" + "---|" * len(keys))

@@ -7,7 +7,7 @@ defaults:
   - /material@materials.abrasive: abrasive
   - _self_
 name: spall
-flyer: zro2                # zro2 | abrasive (scene.materials.abrasive.strength=none: the AWJ grain)
+flyer: zro2                # zro2 | abrasive (with scene.materials.abrasive.strength=none: a pressure-only grain)
 speed: 50.0                # m/s: ZrO2 on ZrO2 0.97 GPa, elastic (below HEL / Z = 144 m/s), over the spall strength
 dx: 10.0e-6                # m, particle spacing
 flyer_layers: 20           # flyer thickness d, in spacings (an alumina pulse under ~20 runs low)

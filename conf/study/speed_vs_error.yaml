@@ -5,7 +5,10 @@
 # impact, half the standard fidelity's 2 us, so that its 2.5 um reference fits in a session.
 name: speed_vs_error
 angles: [30.0, 90.0]
-base: [case=B, scene.concentration=0.01, fidelity=standard, fidelity.duration=1.0e-6]
+# the model that passes the slip and spall scenes (the AWJ scene's default is not yet:
+# README, "Known limitations"): corrected numerics, frictionless, elastic grains
+base: [case=B, scene.concentration=0.01, fidelity=standard, fidelity.duration=1.0e-6,
+       sph=corrected_frictionless, scene.materials.abrasive.strength=elastic]
 reference: dx_2.5um
 default: standard            # the variant with the default fidelity's numerics
 # Verification scenes run with each variant's numerics (its sph.* overrides and the
@@ -29,11 +32,12 @@ variants:
   duration_4us: {ladder: duration, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, fidelity.duration=4.0e-6]}
   # 2D plane strain vs 3D (at 20 um: 3D at 10 um takes about an hour here)
   3d_20um: {ladder: dimension, baseline: dx_20um, overrides: [fidelity.dx=20.0e-6, fidelity.dim=3]}
-  # kernel, kernel correction (sph=corrected) and time step (at 10 um)
+  # kernel, numerics and time step (at 10 um)
   wendland_c2: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.kernel=wendland_c2]}
-  corrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}
-  # ... and with a frictionless water-solid viscosity (passes the slip scene)
-  corrected_frictionless: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected, sph.interface_viscosity=normal]}
+  # ... no kernel correction, pair viscosity: the AWJ scene's default numerics (fail the slip scene)
+  uncorrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=default]}
+  # ... corrected, with the pair (frictional) water-solid viscosity
+  pair_viscosity: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}
   cfl_0.15: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.15]}
   cfl_0.6: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.6]}
   # block trimming (at 10 um)
@@ -41,7 +45,6 @@ variants:
   block_1600um: {ladder: block, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, fidelity.block_width=1600.0e-6]}
   block_depth_300um: {ladder: block, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, fidelity.block_depth=300.0e-6]}
   # physics reductions (at 10 um)
-  elastic_abrasive: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.abrasive.strength=elastic]}
-  frictionless_elastic_abrasive: {ladder: physics, baseline: corrected_frictionless, overrides: [fidelity.dx=10.0e-6, sph=corrected, sph.interface_viscosity=normal, scene.materials.abrasive.strength=elastic]}
+  pressure_only_abrasive: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.abrasive.strength=none]}
   no_density_diffusion: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.water.density_diffusion=0.0]}
   standoff_200um: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.standoff=200.0e-6]}

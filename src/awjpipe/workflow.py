@@ -95,16 +95,17 @@ def study_plan(path):
         if baseline not in variants:
             raise ConfigError(f"study.variants.{name}.baseline: allowed one of "
                               f"{sorted(variants)}, got {baseline!r}")
+        cfgs = [OmegaConf.to_container(_compose(list(study["base"]) + list(v.get("overrides") or [])
+                                                + [f"scene.angle={angle}"]), resolve=True)
+                for angle in study["angles"]]
         verification = {}
         for scene, scene_overrides in scenes.items():
-            extra = numerics_overrides(v.get("overrides") or [], _scene_materials(tuple(scene_overrides)))
-            overrides = list(scene_overrides) + extra
+            overrides = list(scene_overrides) + numerics_overrides(
+                cfgs[0]["sph"], scene_overrides, v.get("overrides") or [])
             vid = _verification_id(tuple(overrides))
             checks.setdefault(vid, {"scene": scene, "overrides": overrides})
             verification[scene] = vid
-        for angle in study["angles"]:
-            overrides = list(study["base"]) + list(v.get("overrides") or []) + [f"scene.angle={angle}"]
-            cfg = OmegaConf.to_container(_compose(overrides), resolve=True)
+        for angle, cfg in zip(study["angles"], cfgs):
             rid = run_id(cfg)
             runs.setdefault(rid, run_config(cfg))
             points.append({"variant": name, "ladder": v["ladder"], "baseline": baseline,
@@ -114,27 +115,39 @@ def study_plan(path):
     return {"study": study, "runs": runs, "points": points, "verification": checks}
 
 
-def numerics_overrides(overrides, materials):
-    """The part of a study variant's overrides that a verification scene takes: the
-    numerics (`sph.*`) and the settings of the materials the scene has. Spacing,
-    duration, block and dimension leave the verification scenes as they are: their
-    geometry is counted in particle layers, so they have no physical length."""
-    keep = []
+def numerics_overrides(sph, scene_overrides, overrides=()):
+    """The overrides that give a verification scene (composed from `scene_overrides`)
+    the numerics `sph` (a resolved sph group: a run's, whichever way it was chosen) and
+    the settings in `overrides` of the materials the scene has. Spacing, duration, block
+    and dimension leave the verification scenes as they are: their geometry is counted
+    in particle layers, so they have no physical length."""
+    scene = _composed(tuple(scene_overrides))
+    keep = [f"sph.{key}={_hydra_value(value)}" for key, value in sorted(sph.items())
+            if value != scene["sph"][key]]
+    materials = scene["scene"].get("materials") or {}
     for item in overrides:
-        key = item.split("=", 1)[0]
-        parts = key.split(".")
-        if parts[0] == "sph" or (parts[:2] == ["scene", "materials"] and len(parts) > 2
-                                 and parts[2] in materials):
+        parts = item.split("=", 1)[0].split(".")
+        if parts[:2] == ["scene", "materials"] and len(parts) > 2 and parts[2] in materials:
             keep.append(item)
     return keep
 
 
-@functools.cache
-def _scene_materials(scene_overrides):
-    return frozenset(_compose(list(scene_overrides))["scene"].get("materials") or {})
+def awj_numerics_overrides(scene):
+    """The overrides that run a verification scene with the numerics of the AWJ runs
+    (none while the AWJ scene keeps the sph group's default), so that `snakemake all`
+    verifies the numerics behind its figures."""
+    return numerics_overrides(_composed(("scene=awj",))["sph"], (f"scene={scene}",))
+
+
+def _hydra_value(value):
+    return str(value).lower() if isinstance(value, bool) else str(value)
 
 
 @functools.cache
+def _composed(overrides):
+    return OmegaConf.to_container(_compose(list(overrides)), resolve=True)
+
+
 def _verification_id(overrides):
-    """Variants that share numerics share a verification run: compose each once."""
-    return run_id(OmegaConf.to_container(_compose(list(overrides)), resolve=True))
+    """Variants that share numerics share a verification run."""
+    return run_id(_composed(overrides))

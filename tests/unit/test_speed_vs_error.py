@@ -7,6 +7,7 @@ import pytest
 
 from awjpipe.analysis.speed_vs_error import pareto_front, richardson, verification_columns
 from awjpipe.config.checks import ConfigError
+from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import CONF_DIR
 from awjpipe.workflow import numerics_overrides, study_plan
 
@@ -29,12 +30,15 @@ def test_pareto_front():
     assert pareto_front(cost, error).tolist() == [True, True, False, True, False]
 
 
-def test_verification_takes_only_the_numerics_a_scene_has():
+def test_verification_takes_a_runs_numerics_and_only_the_materials_a_scene_has():
+    awj = compose_config(["case=B", "sph=corrected_frictionless", "sph.cfl=0.6"])["sph"]
     overrides = ["fidelity.dx=1e-5", "sph.cfl=0.6", "scene.standoff=2e-4",
                  "scene.materials.water.density_diffusion=0.0",
                  "scene.materials.abrasive.strength=elastic"]
-    assert numerics_overrides(overrides, {"water", "zro2"}) == [
-        "sph.cfl=0.6", "scene.materials.water.density_diffusion=0.0"]
+    assert numerics_overrides(awj, ["scene=water_hammer"], overrides) == [
+        "sph.cfl=0.6", "sph.gradient_correction=true", "sph.hourglass=1.0",
+        "sph.interface_viscosity=normal", "scene.materials.water.density_diffusion=0.0"]
+    assert numerics_overrides(compose_config(["scene=slip"])["sph"], ["scene=slip"]) == []
 
 
 def test_study_plan_shares_verification_runs_between_spacings():

@@ -1,5 +1,7 @@
-"""Stability on hard cases (conf/hard/*.yaml) at the test fidelity, under the default
-numerics and under `sph=corrected_frictionless`, and an unstable run caught by the guards.
+"""Stability on hard cases (conf/hard/*.yaml) at the test fidelity, with the AWJ scene's
+default model (uncorrected numerics, pressure-only grains) and with the one that passes the
+slip and spall scenes (sph=corrected_frictionless, elastic one-particle grains), and an
+unstable run caught by the guards.
 
 Each hard case must finish with no NaN/Inf, its time step above the floor, no jet
 particle inside the coating, mass booked to 1e-12, the energy closure within the
@@ -20,22 +22,24 @@ from awjpipe.materials.catalog import CONF_DIR
 from awjpipe.sph.solver import SimulationError
 
 HARD = sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml"))
-# the default numerics, and the set that passes the slip scene (README)
-NUMERICS = ["default", "corrected_frictionless"]
+# the AWJ scene's default (numerics that fail the slip scene, grains that carry only
+# pressure), and the numerics and grains that pass the slip and spall scenes
+CORRECTED_ELASTIC = ["sph=corrected_frictionless", "scene.materials.abrasive.strength=elastic"]
+MODELS = {"default": [], "corrected_elastic": CORRECTED_ELASTIC}
 _RUNS = {}
 
 
 @pytest.fixture(scope="module")
 def hard_run(tmp_path_factory):
     """Run a hard case once per module: (config, run.json, profiles dataset)."""
-    def run(name, numerics="default"):
-        if (name, numerics) not in _RUNS:
-            cfg = compose_config([f"hard={name}", "fidelity=test", f"sph={numerics}"])
-            out = tmp_path_factory.mktemp(f"{name}_{numerics}")
+    def run(name, model="default"):
+        if (name, model) not in _RUNS:
+            cfg = compose_config([f"hard={name}", "fidelity=test", *MODELS[model]])
+            out = tmp_path_factory.mktemp(f"{name}_{model}")
             run_scene(cfg, out)
             ds = profiles_stage(out, cfg["analysis"])
-            _RUNS[name, numerics] = (cfg, json.loads((out / "run.json").read_text()), ds, out)
-        return _RUNS[name, numerics]
+            _RUNS[name, model] = (cfg, json.loads((out / "run.json").read_text()), ds, out)
+        return _RUNS[name, model]
     return run
 
 
@@ -44,10 +48,10 @@ def test_the_suite_has_every_hard_case_of_the_issue():
                          "edge_strike", "long_run", "water_only"}
 
 
-@pytest.mark.parametrize("numerics", NUMERICS)
+@pytest.mark.parametrize("model", MODELS)
 @pytest.mark.parametrize("name", HARD)
-def test_hard_case_is_stable(hard_run, name, numerics):
-    cfg, run, ds, out = hard_run(name, numerics)
+def test_hard_case_is_stable(hard_run, name, model):
+    cfg, run, ds, out = hard_run(name, model)
     assert run["simulated_time_s"] == pytest.approx(cfg["fidelity"]["duration"], rel=1e-9)
     assert run["dt_min_s"] > cfg["sph"]["dt_floor"]
     assert run["penetration_count"] == 0
@@ -93,25 +97,34 @@ def test_pre_damaged_coating_starts_and_stays_fractured(hard_run):
     assert float(ds["max_depth_physical"].values[-1]) < 0.5 * run["block_depth_m"]
 
 
-@pytest.mark.parametrize("numerics", NUMERICS)
-def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, numerics):
-    water = hard_run("water_only", numerics)[1]
-    abrasive = hard_run("normal_300", numerics)[1]
+@pytest.mark.parametrize("model", MODELS)
+def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, model):
+    water = hard_run("water_only", model)[1]
+    abrasive = hard_run("normal_300", model)[1]
     assert water["eroded_coating_mass_kg"] <= abrasive["eroded_coating_mass_kg"]
 
 
-@pytest.mark.parametrize("numerics", [
-    pytest.param("default", marks=pytest.mark.xfail(strict=True, reason=(
-        "measured: the water-only jet damages MORE coating than the 1 % jet (damage-weighted "
-        "mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / 1.45e-4 at "
-        "draft, seeds 1 / 2); neither erodes; that damage is the numerics' (slip scene)"))),
-    pytest.param("corrected_frictionless", marks=pytest.mark.xfail(strict=True, reason=(
-        "measured: neither jet damages any coating at test fidelity (damage-weighted mass "
-        "0 and 0): pressure-only one-particle grains leave ZrO2 intact with these numerics")))])
-def test_water_only_jet_damages_less_than_with_abrasive(hard_run, numerics):
-    water = hard_run("water_only", numerics)[1]
-    abrasive = hard_run("normal_300", numerics)[1]
+@pytest.mark.xfail(strict=True, reason=(
+    "measured: with the default model the water-only jet damages MORE coating than the 1 % "
+    "jet (damage-weighted mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / "
+    "1.45e-4 at draft, seeds 1 / 2): that damage is the numerics' (slip scene)"))
+def test_default_water_only_jet_damages_less_than_with_abrasive(hard_run):
+    water = hard_run("water_only")[1]
+    abrasive = hard_run("normal_300")[1]
     assert water["damage_weighted_coating_mass_kg"] < abrasive["damage_weighted_coating_mass_kg"]
+
+
+def test_corrected_water_only_jet_damages_less_than_with_abrasive(tmp_path):
+    """With the corrected numerics and elastic grains, over the draft fidelity's 2 us (in
+    0.3 us no grain has struck yet): water alone leaves the coating intact, grains damage it."""
+    damaged = {}
+    for name in ("water_only", "normal_300"):
+        cfg = compose_config([f"hard={name}", "fidelity=test", "fidelity.duration=2.0e-6",
+                              *CORRECTED_ELASTIC])
+        run_scene(cfg, tmp_path / name)
+        damaged[name] = json.loads((tmp_path / name / "run.json").read_text())[
+            "damage_weighted_coating_mass_kg"]
+    assert damaged["water_only"] < damaged["normal_300"]
 
 
 def test_an_unstable_run_is_stopped_by_the_guards(tmp_path):

@@ -4,7 +4,7 @@ import glob
 import json
 from pathlib import Path
 
-from awjpipe.workflow import study_plan
+from awjpipe.workflow import awj_numerics_overrides, study_plan
 
 # A run depends on the SPH core, the materials, the I/O and its own scene's modules, so
 # a change to one verification scene reruns that scene alone.

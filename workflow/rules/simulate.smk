@@ -41,11 +41,12 @@ rule verify:
         f"{ROOT}/verification/{{scene}}/metrics.json",
     params:
         rundir=lambda w: f"{ROOT}/verification/{w.scene}",
+        numerics=lambda w: " ".join(awj_numerics_overrides(w.scene)),   # the AWJ runs' numerics
     log:
         f"{ROOT}/logs/verify/{{scene}}.log",
     threads: 2
     conda:
         "../envs/awjpipe.yaml"
     shell:
-        "NUMBA_NUM_THREADS={threads} awjpipe-run scene={wildcards.scene} "
+        "NUMBA_NUM_THREADS={threads} awjpipe-run scene={wildcards.scene} {params.numerics} "
         "hydra.run.dir={params.rundir} > {log} 2>&1"
