@@ -48,8 +48,13 @@ def test_the_suite_has_every_hard_case_of_the_issue():
                          "edge_strike", "long_run", "water_only"}
 
 
-@pytest.mark.parametrize("model", MODELS)
-@pytest.mark.parametrize("name", HARD)
+# every case with both models, but the 20 us long run only with the default (the other
+# model's takes 200 s; benchmarks/hard_cases.py measures it: README, "Stability")
+CASES = [(name, model) for model in MODELS for name in HARD
+         if not (name == "long_run" and model != "default")]
+
+
+@pytest.mark.parametrize("name, model", CASES)
 def test_hard_case_is_stable(hard_run, name, model):
     cfg, run, ds, out = hard_run(name, model)
     assert run["simulated_time_s"] == pytest.approx(cfg["fidelity"]["duration"], rel=1e-9)
