@@ -19,5 +19,3 @@ reductions:                # what this level leaves out, keyed by the speed_vs_e
   block_depth_300um: coating modelled 150 um deep (paper 500 um)
   duration_4us: 2 us of impact simulated instead of the experiment's minutes (scaled in time)
   dx_10um: 10 um spacing (4x coarser than the finest run)
-  pressure_only_abrasive: one-particle abrasive grains carry pressure but no strength
-  uncorrected: SPH numerics without the kernel correction, with the pair viscosity (they fail the slip scene)

@@ -16,5 +16,3 @@ reductions:
   3d_20um: 2D plane strain instead of 3D
   block_1600um: block trimmed to 800 um wide (paper 2000 um)
   block_depth_300um: coating modelled 150 um deep (paper 500 um)
-  pressure_only_abrasive: one-particle abrasive grains carry pressure but no strength
-  uncorrected: SPH numerics without the kernel correction, with the pair viscosity (they fail the slip scene)

@@ -14,5 +14,3 @@ dx_3d: 10.0e-6              # m, spacing of the 3D run behind the top view (case
 duration_3d: 4.0e-6        # s, its simulated duration
 reductions:                # what this level leaves out, keyed by the speed_vs_error variant
   duration_4us: 4 us of impact simulated instead of the paper's 7-28 ms (scaled in time)
-  pressure_only_abrasive: one-particle abrasive grains carry pressure but no strength
-  uncorrected: SPH numerics without the kernel correction, with the pair viscosity (they fail the slip scene)

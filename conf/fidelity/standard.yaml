@@ -5,7 +5,7 @@ defaults:
 name: standard
 dim: 2
 dx: 5.0e-6
-duration: 2.0e-6           # s: keeps `snakemake all` under 20 min on 2 cores
+duration: 2.0e-6           # s: keeps `snakemake all` near 30 min on 2 cores
 block_width: 800.0e-6
 block_depth: 150.0e-6
 wall_layers: 3
@@ -19,5 +19,3 @@ reductions:                # what this level leaves out, keyed by the speed_vs_e
   block_depth_300um: coating modelled 150 um deep (paper 500 um)
   duration_4us: 2 us of impact simulated instead of the experiment's minutes (scaled in time)
   standard: 5 um spacing (2x coarser than the finest run)
-  pressure_only_abrasive: one-particle abrasive grains carry pressure but no strength
-  uncorrected: SPH numerics without the kernel correction, with the pair viscosity (they fail the slip scene)

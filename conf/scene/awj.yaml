@@ -6,6 +6,8 @@ defaults:
   - /material@materials.water: water
   - /material@materials.abrasive: abrasive
   - /material@materials.zro2: zro2
+  # the numerics that pass the slip and spall scenes (README, "Water sliding over the coating")
+  - override /sph@_global_.sph: corrected_frictionless
   - _self_
 name: awj
 angle: 90.0                # deg, between jet axis and top surface (90 = normal)
@@ -27,9 +29,10 @@ lead_abrasive: false       # the front particle on the jet axis is abrasive (kno
 snapshots: [0.5, 1.0]      # fractions of fidelity.duration at which particles.h5 is written
 materials:
   abrasive:
-    # A grain of one particle has no resolved shape: it carries pressure (its own
-    # Mie-Grueneisen EOS, 3.4x water's density) but no deviatoric stress, and no
-    # tension against the water around it.
-    strength: none
+    # Elastic, as the paper's grains (sec. 2.2.3). A grain of one particle resolves no
+    # strain, so it carries only its pressure (and no tension against the water around
+    # it), but as a solid it meets the coating by contact; `strength: none` makes it a
+    # fluid to the code, which damages nothing (README, "Speed against error").
+    strength: elastic
     pressure_cutoff: 0.0
     density_floor: 1.0

@@ -5,10 +5,7 @@
 # impact, half the standard fidelity's 2 us, so that its 2.5 um reference fits in a session.
 name: speed_vs_error
 angles: [30.0, 90.0]
-# the model that passes the slip and spall scenes (the AWJ scene's default is not yet:
-# README, "Known limitations"): corrected numerics, frictionless, elastic grains
-base: [case=B, scene.concentration=0.01, fidelity=standard, fidelity.duration=1.0e-6,
-       sph=corrected_frictionless, scene.materials.abrasive.strength=elastic]
+base: [case=B, scene.concentration=0.01, fidelity=standard, fidelity.duration=1.0e-6]
 reference: dx_2.5um
 default: standard            # the variant with the default fidelity's numerics
 # Verification scenes run with each variant's numerics (its sph.* overrides and the
@@ -34,7 +31,7 @@ variants:
   3d_20um: {ladder: dimension, baseline: dx_20um, overrides: [fidelity.dx=20.0e-6, fidelity.dim=3]}
   # kernel, numerics and time step (at 10 um)
   wendland_c2: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.kernel=wendland_c2]}
-  # ... no kernel correction, pair viscosity: the AWJ scene's default numerics (fail the slip scene)
+  # ... no kernel correction, pair viscosity: the plain numerics (fail the slip scene)
   uncorrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=default]}
   # ... corrected, with the pair (frictional) water-solid viscosity
   pair_viscosity: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}

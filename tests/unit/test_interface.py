@@ -16,10 +16,11 @@ DX = 1.0e-5       # m
 SPEED = 300.0     # m/s, along x
 
 
-def sliding_layer(material, numerics):
+def sliding_layer(material, numerics, offset=(0.0, 0.0)):
+    """The layer rests one spacing above the block's top row, or is moved by `offset` [m]."""
     water, zro2 = material("water"), material("zro2")
     block = lattice([-40 * DX, -12 * DX], [40 * DX, 0.0], DX)
-    layer = lattice([-20 * DX, 0.0], [20 * DX, 5 * DX], DX)
+    layer = lattice([-20 * DX, 0.0], [20 * DX, 5 * DX], DX) + np.asarray(offset)
     pt = Particles.concatenate([
         Particles.create(layer, [SPEED, 0.0], water.density * DX * DX, water.density, 0),
         Particles.create(block, [0.0, 0.0], zro2.density * DX * DX, zro2.density, 1)])
@@ -45,6 +46,20 @@ def test_pair_viscosity_drags_the_block_and_normal_one_does_not(material, correc
     q_times_length = 0.5 * 1000.0 * SPEED**2 * 40 * DX
     assert pair[0] > 0.1 * q_times_length
     assert np.abs(normal).max() < 1e-9 * pair[0]
+
+
+@pytest.mark.parametrize("correct", [False, True], ids=["plain", "corrected"])
+def test_normal_viscosity_damps_water_that_has_sunk_into_the_surface(material, correct):
+    """Water sunk to 0.1 spacing above the top row's centres, between them, approaches
+    them along the surface: there `normal` falls back to the pair form (a particle
+    sliding past that way would close on a solid one undamped)."""
+    sunk = (0.5 * DX, -0.9 * DX)
+    pair, _ = block_force(sliding_layer(material, Numerics(gradient_correction=correct), sunk))
+    normal, _ = block_force(sliding_layer(material, Numerics(
+        gradient_correction=correct, interface_viscosity="normal"), sunk))
+    q_times_length = 0.5 * 1000.0 * SPEED**2 * 40 * DX
+    assert normal[0] > 0.1 * q_times_length
+    assert normal[0] < pair[0]     # the rows above the surface still slide freely
 
 
 def test_water_velocities_stay_out_of_the_corrected_solid_continuity(material):

@@ -1,11 +1,15 @@
-"""Richardson extrapolation and the Pareto front of the speed-vs-error study."""
+"""Richardson extrapolation, the Pareto front and the damage depth of the speed-vs-error
+study."""
 
 import math
 
 import numpy as np
 import pytest
 
-from awjpipe.analysis.speed_vs_error import pareto_front, richardson, verification_columns
+from awjpipe.analysis.profiles import Snapshot
+from awjpipe.analysis.speed_vs_error import (COATING, damage_depth, pareto_front, richardson,
+                                             verification_columns)
+from awjpipe.scenes.geometry import lattice
 from awjpipe.config.checks import ConfigError
 from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import CONF_DIR
@@ -22,6 +26,24 @@ def test_richardson_recovers_order_and_limit():
 def test_richardson_refuses_non_converging_ladders():
     assert all(math.isnan(v) for v in richardson(1.0, 2.0, 1.5))   # oscillating
     assert all(math.isnan(v) for v in richardson(1.0, 1.5, 2.5))   # diverging
+
+
+def test_damage_depth_follows_the_fracture_from_the_surface_not_the_bottom():
+    """A block 20 x 15 spacings; a fractured column 4 spacings deep under the surface and a
+    fractured bottom row: the depth is the column's."""
+    dx = 1.0e-5
+    xz = lattice([-10 * dx, -15 * dx], [10 * dx, 0.0], dx)
+    column = (np.abs(xz[:, 0]) < dx) & (xz[:, 1] > -4 * dx)
+    bottom = xz[:, 1] < -14 * dx
+    damage = np.where(column | bottom, 1.0, 0.3)
+    snap = Snapshot(np.column_stack([xz, np.zeros(len(xz))]), np.full(len(xz), COATING),
+                    damage, np.ones(len(xz)), 0.0, 2)
+    assert damage_depth(snap, dx) == pytest.approx(3.5 * dx)
+    # with the column joined to the bottom row the fracture runs through the block
+    damage[np.abs(xz[:, 0]) < dx] = 1.0
+    assert damage_depth(snap, dx) == pytest.approx(14.5 * dx)
+    assert damage_depth(Snapshot(snap.position, snap.material, np.zeros(len(xz)),
+                                 snap.density, 0.0, 2), dx) == 0.0
 
 
 def test_pareto_front():
@@ -48,8 +70,10 @@ def test_study_plan_shares_verification_runs_between_spacings():
     assert len({by_variant["test"], by_variant["cfl_0.15"],
                 by_variant["no_artificial_viscosity"]}) == 3
     assert len(plan["verification"]) == 3
+    # the AWJ scene's numerics reach the bar (its own default is the plain one)
     assert plan["verification"][by_variant["cfl_0.15"]]["overrides"] == [
-        "scene=elastic_bar", "sph.cfl=0.15"]
+        "scene=elastic_bar", "sph.cfl=0.15", "sph.gradient_correction=true",
+        "sph.hourglass=1.0", "sph.interface_viscosity=normal"]
 
 
 def test_verification_columns():

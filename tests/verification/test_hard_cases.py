@@ -1,7 +1,7 @@
 """Stability on hard cases (conf/hard/*.yaml) at the test fidelity, with the AWJ scene's
-default model (uncorrected numerics, pressure-only grains) and with the one that passes the
-slip and spall scenes (sph=corrected_frictionless, elastic one-particle grains), and an
-unstable run caught by the guards.
+default model (corrected frictionless numerics, elastic one-particle grains: the model that
+passes the slip and spall scenes) and with the plain one (uncorrected numerics with the pair
+viscosity, pressure-only grains), and an unstable run caught by the guards.
 
 Each hard case must finish with no NaN/Inf, its time step above the floor, no jet
 particle inside the coating, mass booked to 1e-12, the energy closure within the
@@ -22,10 +22,9 @@ from awjpipe.materials.catalog import CONF_DIR
 from awjpipe.sph.solver import SimulationError
 
 HARD = sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml"))
-# the AWJ scene's default (numerics that fail the slip scene, grains that carry only
-# pressure), and the numerics and grains that pass the slip and spall scenes
-CORRECTED_ELASTIC = ["sph=corrected_frictionless", "scene.materials.abrasive.strength=elastic"]
-MODELS = {"default": [], "corrected_elastic": CORRECTED_ELASTIC}
+# the AWJ scene's default, and numerics that fail the slip scene with grains that carry
+# only pressure (the AWJ default until 2026-12-13)
+MODELS = {"default": [], "plain": ["sph=default", "scene.materials.abrasive.strength=none"]}
 _RUNS = {}
 
 
@@ -48,8 +47,8 @@ def test_the_suite_has_every_hard_case_of_the_issue():
                          "edge_strike", "long_run", "water_only"}
 
 
-# every case with both models, but the 20 us long run only with the default (the other
-# model's takes 200 s; benchmarks/hard_cases.py measures it: README, "Stability")
+# every case with both models, but the 20 us long run only with the default (it takes
+# 200 s; benchmarks/hard_cases.py measures the plain model's: README, "Stability")
 CASES = [(name, model) for model in MODELS for name in HARD
          if not (name == "long_run" and model != "default")]
 
@@ -110,22 +109,21 @@ def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, model):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "measured: with the default model the water-only jet damages MORE coating than the 1 % "
+    "measured: with the plain model the water-only jet damages MORE coating than the 1 % "
     "jet (damage-weighted mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / "
     "1.45e-4 at draft, seeds 1 / 2): that damage is the numerics' (slip scene)"))
-def test_default_water_only_jet_damages_less_than_with_abrasive(hard_run):
-    water = hard_run("water_only")[1]
-    abrasive = hard_run("normal_300")[1]
+def test_plain_water_only_jet_damages_less_than_with_abrasive(hard_run):
+    water = hard_run("water_only", "plain")[1]
+    abrasive = hard_run("normal_300", "plain")[1]
     assert water["damage_weighted_coating_mass_kg"] < abrasive["damage_weighted_coating_mass_kg"]
 
 
-def test_corrected_water_only_jet_damages_less_than_with_abrasive(tmp_path):
-    """With the corrected numerics and elastic grains, over the draft fidelity's 2 us (in
-    0.3 us no grain has struck yet): water alone leaves the coating intact, grains damage it."""
+def test_water_only_jet_damages_less_than_with_abrasive(tmp_path):
+    """Over the draft fidelity's 2 us (in 0.3 us no grain has struck yet): water alone
+    leaves the coating intact, grains damage it."""
     damaged = {}
     for name in ("water_only", "normal_300"):
-        cfg = compose_config([f"hard={name}", "fidelity=test", "fidelity.duration=2.0e-6",
-                              *CORRECTED_ELASTIC])
+        cfg = compose_config([f"hard={name}", "fidelity=test", "fidelity.duration=2.0e-6"])
         run_scene(cfg, tmp_path / name)
         damaged[name] = json.loads((tmp_path / name / "run.json").read_text())[
             "damage_weighted_coating_mass_kg"]

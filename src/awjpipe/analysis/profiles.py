@@ -37,7 +37,8 @@ class Snapshot:
     dim: int
 
 
-def _graph(x, link):
+def link_graph(x, link):
+    """Points sorted by cell, with their neighbours within `link`: (order, xs, nbr, nnb)."""
     grid = CellGrid(x, link)
     xs = np.ascontiguousarray(x[grid.order])
     nbr, nnb = neighbour_list(xs, grid, link, 32 if x.shape[1] == 2 else 128)
@@ -51,7 +52,7 @@ def eroded_masks(snap, rho0, dx, density_tolerance=0.0):
     dmg = snap.damage[coat]
     paper = snap.density[coat] < rho0 * (1.0 - density_tolerance)
     link = 1.5 * dx
-    order, xs, nbr, nnb = _graph(x, link)
+    order, xs, nbr, nnb = link_graph(x, link)
     intact = dmg[order] < 1.0
     everything = cluster_labels(xs, nbr, nnb, link)
     if intact.any():

@@ -31,8 +31,10 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from awjpipe.analysis.profiles import link_graph
 from awjpipe.analysis.stages import profiles_stage, read_snapshots
 from awjpipe.io.atomic import atomic_path, write_json
+from awjpipe.sph.neighbours import cluster_labels
 
 COATING = 2
 METRICS = {  # name: (units, long name)
@@ -40,17 +42,28 @@ METRICS = {  # name: (units, long name)
     "width": ("m", "pit width (physical criterion)"),
     "x_deepest": ("m", "x of the deepest point"),
     "eroded_mass": ("kg/m in 2D, kg in 3D", "eroded coating mass"),
-    "damage_depth": ("m", "depth of the deepest fully damaged (D = 1) coating particle"),
+    "damage_depth": ("m", "depth of the deepest fully damaged (D = 1) coating particle "
+                     "joined to the surface through fully damaged coating"),
     "damaged_mass": ("kg/m in 2D, kg in 3D", "coating mass weighted by damage D"),
 }
 MASS_METRICS = ("eroded_mass", "damaged_mass")   # 2D and 3D masses are not comparable
 
 
-def damage_depth(snap):
-    """Depth below the original surface [m] of the deepest coating particle with D = 1."""
+def damage_depth(snap, dx):
+    """Depth below the original surface (z = 0) [m] of the deepest coating particle with
+    D = 1 that a chain of D = 1 coating particles (links of 1.5 dx) joins to one in the
+    top 1.5 dx. Fracture the stress waves open elsewhere (at the clamped bottom under a
+    normal jet) is not the jet's damage front."""
     up = snap.dim - 1
     broken = (snap.material == COATING) & (snap.damage >= 1.0)
-    return float(max(0.0, -snap.position[broken, up].min())) if broken.any() else 0.0
+    if not broken.any():
+        return 0.0
+    link = 1.5 * dx
+    order, xs, nbr, nnb = link_graph(snap.position[broken, : snap.dim], link)
+    labels = cluster_labels(xs, nbr, nnb, link)
+    z = xs[:, up]
+    joined = np.isin(labels, labels[z > -link])
+    return float(max(0.0, -z[joined].min())) if joined.any() else 0.0
 
 
 def point_stage(run_dir, analysis_cfg, point_path):
@@ -71,7 +84,8 @@ def point_stage(run_dir, analysis_cfg, point_path):
              "simulated_duration_s": run["simulated_duration_s"],
              "min_pair_distance_dx": run["diagnostics"]["min_pair_distance_dx"],
              "energy_closure_rel_error": run["energy_J"]["closure_rel_error"],
-             "damage_depth": damage_depth(read_snapshots(run_dir / "particles.h5")[-1]),
+             "damage_depth": damage_depth(read_snapshots(run_dir / "particles.h5")[-1],
+                                          run["dx_m"]),
              "damaged_mass": run["damage_weighted_coating_mass_kg"]}
     for key in ("max_depth", "width", "x_deepest", "eroded_mass"):
         point[key] = float(last[f"{key}_physical"])

@@ -47,9 +47,12 @@ about 230 MPa into it, the `slip` scene). `normal` keeps only the approach along
 interface normal n, the direction of c_i + c_j with c = sum_k V_k grad W over neighbours
 k of the solid's material (its colour gradient at both particles, the same for the pair,
 so momentum stays exact): v_ij . x_ij -> (v_ij . n)(x_ij . n), pushing along n only. It
-falls back to `pair` where |c_i + c_j| h < 0.05 (no surface there) and where the solid's
+falls back to `pair` where |c_i + c_j| h < 0.05 (no surface there), where the solid's
 own particles fill less than MIN_FILL of its support (a body a few particles across, whose
-normal means little: a 2 x 2 elastic grain let water through it with `normal` there).
+normal means little: a 2 x 2 elastic grain let water through it with `normal` there), and
+where the fluid particle lies less than MIN_HEIGHT h above the solid one along n (it has
+sunk into the surface layer: sliding past a surface particle between its neighbours, it
+closed on it undamped to 0.097 spacings in a 60 deg AWJ run).
 `none` leaves the pressure alone to keep the two apart.
 Energy, the exact counterpart of that momentum equation (total energy is conserved
 pair by pair):  de_i/dt = -1/2 sum_j m_j v_ij . T_ij . grad_i W_ij
@@ -69,6 +72,7 @@ from awjpipe.sph.kernels import SUPPORT, norm, shape_f, shape_w
 # sph.interface_viscosity: the artificial viscosity of a fluid-solid pair
 INTERFACE_PAIR, INTERFACE_NORMAL, INTERFACE_NONE = 0, 1, 2
 MIN_FILL = 0.35   # `normal` needs a solid whose own particles fill this much of its support
+MIN_HEIGHT = 0.4  # h; ... and a fluid particle this far above the solid one along n
 INTERFACE_VISCOSITY = {"pair": INTERFACE_PAIR, "normal": INTERFACE_NORMAL,
                        "none": INTERFACE_NONE}
 
@@ -399,8 +403,11 @@ def pair_rates(x, v, mass, rho, p, c, s, R, mat, nbr, nnb, table, kid, h,
                 if size * h > 0.05 and fill_s >= MIN_FILL:
                     m0, m1, m2 = m0 / size, m1 / size, m2 / size
                     xn = dx0 * m0 + dx1 * m1 + dx2 * m2
-                    vr_av = (dv0 * m0 + dv1 * m1 + dv2 * m2) * xn
-                    u0, u1, u2 = xn * m0, xn * m1, xn * m2
+                    # height of the fluid particle above the solid one (n points into it)
+                    above = xn if solid_i else -xn
+                    if above > MIN_HEIGHT * h:
+                        vr_av = (dv0 * m0 + dv1 * m1 + dv2 * m2) * xn
+                        u0, u1, u2 = xn * m0, xn * m1, xn * m2
             visc = 0.0
             if vr_av < 0.0:
                 mu = h * vr_av / (r2 + eta2)
