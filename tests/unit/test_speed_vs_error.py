@@ -94,3 +94,18 @@ def test_study_config_errors_name_the_key(tmp_path, edit, key):
     (tmp_path / "bad.yaml").write_text(text)
     with pytest.raises(ConfigError, match=rf"^{key}: "):
         study_plan(tmp_path / "bad.yaml")
+
+
+def test_figure_is_drawn_where_no_relative_error_exists(tmp_path):
+    """At an angle where the finest run has no pit and no damage every error is NaN:
+    the panel says so instead of failing on a log axis with no data."""
+    import pandas as pd
+    from awjpipe.plots.figures import speed_vs_error
+    rows = [{"variant": v, "angle_deg": a, "status": "ok", "wall_time_s": w,
+             "is_reference": v == "fine", "is_default": v == "coarse",
+             "pareto_error": e if a == 90.0 else math.nan, "pareto_comparable": True,
+             "on_pareto_front": v != "fine"}
+            for a in (30.0, 90.0) for v, w, e in (("coarse", 1.0, 0.5), ("fine", 10.0, 0.0))]
+    pd.DataFrame(rows).to_csv(tmp_path / "table.csv", index=False)
+    speed_vs_error(tmp_path / "table.csv", tmp_path / "figure.png")
+    assert (tmp_path / "figure.png").stat().st_size > 1000

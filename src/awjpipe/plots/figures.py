@@ -163,6 +163,11 @@ def speed_vs_error(table_csv, out, floor=1e-4):
             left = float(g.loc[ok, "wall_time_s"].min()) if ok.any() else 1.0
             ax.scatter([left] * len(stopped), [top] * len(stopped), marker="x", c="k",
                        label="stopped by the guards: " + ", ".join(stopped["variant"]))
+        if not np.isfinite(g.loc[ok, "pareto_error"]).any():
+            # the finest run has no pit and no damage here: no relative error exists
+            ax.text(0.5, 0.5, "no relative error defined:\nthe finest run has no pit and no "
+                    "damage at this angle", transform=ax.transAxes, ha="center", fontsize=8)
+            ax.set_ylim(floor, 10.0)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("wall time on 2 cores [s]")
