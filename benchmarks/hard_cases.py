@@ -4,7 +4,7 @@ wall time, steps, the smallest step, the smallest pair distance, the largest wat
 density ratio, the worst energy-closure error over the run and at its end (with the
 drift per simulated microsecond), mass balance, penetrations and the pit metrics.
 
-    python benchmarks/hard_cases.py [--fidelity test] [--sph corrected_frictionless]
+    python benchmarks/hard_cases.py [--fidelity test] [--sph default]
                                     [--cases normal_600 long_run]
                                     [--set scene.materials.abrasive.strength=none]
 """
@@ -23,7 +23,8 @@ from awjpipe.materials.catalog import CONF_DIR
 
 
 def measure(name, fidelity, numerics, root, extra=()):
-    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}", f"sph={numerics}", *extra])
+    chosen = [f"sph={numerics}"] if numerics else []
+    cfg = compose_config([f"hard={name}", f"fidelity={fidelity}", *chosen, *extra])
     out = Path(root) / name
     run_scene(cfg, out)
     run = json.loads((out / "run.json").read_text())
@@ -47,7 +48,7 @@ def measure(name, fidelity, numerics, root, extra=()):
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--fidelity", default="test")
-    ap.add_argument("--sph", default="default", help="numerics: a conf/sph option")
+    ap.add_argument("--sph", help="numerics: a conf/sph option (default: the AWJ scene's)")
     ap.add_argument("--cases", nargs="*",
                     default=sorted(p.stem for p in (Path(CONF_DIR) / "hard").glob("*.yaml")))
     ap.add_argument("--set", nargs="*", default=[], metavar="OVERRIDE",
