@@ -134,8 +134,8 @@ def numerics_overrides(sph, scene_overrides, overrides=()):
 
 def awj_numerics_overrides(scene):
     """The overrides that run a verification scene with the numerics of the AWJ runs
-    (none while the AWJ scene keeps the sph group's default), so that `snakemake all`
-    verifies the numerics behind its figures."""
+    (the difference of the AWJ scene's `sph` group from the scene's own), so that
+    `snakemake all` verifies the numerics behind its figures."""
     return numerics_overrides(_composed(("scene=awj",))["sph"], (f"scene={scene}",))
 
 

@@ -59,7 +59,7 @@ def damage_depth(snap, dx):
     if not broken.any():
         return 0.0
     link = 1.5 * dx
-    order, xs, nbr, nnb = link_graph(snap.position[broken, : snap.dim], link)
+    _, xs, nbr, nnb = link_graph(snap.position[broken, : snap.dim], link)
     labels = cluster_labels(xs, nbr, nnb, link)
     z = xs[:, up]
     joined = np.isin(labels, labels[z > -link])
