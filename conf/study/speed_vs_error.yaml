@@ -45,3 +45,16 @@ variants:
   pressure_only_abrasive: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.abrasive.strength=none]}
   no_density_diffusion: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.materials.water.density_diffusion=0.0]}
   standoff_200um: {ladder: physics, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.standoff=200.0e-6]}
+  # seed scatter: the same run with other grains drawn (1 % of the particles, so a few
+  # dozen one-particle grains strike in 1 us); the summary gives it beside the error
+  seed_2: {ladder: seed, baseline: standard, overrides: [scene.seed=2]}
+  seed_3: {ladder: seed, baseline: standard, overrides: [scene.seed=3]}
+  dx_10um_seed_2: {ladder: seed, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.seed=2]}
+  dx_10um_seed_3: {ladder: seed, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, scene.seed=3]}
+  # one 20 um grain at the jet front on its axis, no other abrasive, 0.5 us: a
+  # deterministic impact whose grain stays the same size as the spacing shrinks
+  # (20 um / dx spacings across), measured against its own finest run
+  grain_20um_dx_20um: {ladder: single_grain, reference: grain_20um_dx_2.5um, overrides: [fidelity.dx=20.0e-6, scene.abrasive_size=1, scene.lead_abrasive=true, scene.concentration=0.0, fidelity.duration=0.5e-6]}
+  grain_20um_dx_10um: {ladder: single_grain, reference: grain_20um_dx_2.5um, overrides: [fidelity.dx=10.0e-6, scene.abrasive_size=2, scene.lead_abrasive=true, scene.concentration=0.0, fidelity.duration=0.5e-6]}
+  grain_20um_dx_5um: {ladder: single_grain, reference: grain_20um_dx_2.5um, overrides: [fidelity.dx=5.0e-6, scene.abrasive_size=4, scene.lead_abrasive=true, scene.concentration=0.0, fidelity.duration=0.5e-6]}
+  grain_20um_dx_2.5um: {ladder: single_grain, reference: grain_20um_dx_2.5um, overrides: [fidelity.dx=2.5e-6, scene.abrasive_size=8, scene.lead_abrasive=true, scene.concentration=0.0, fidelity.duration=0.5e-6]}

@@ -72,10 +72,13 @@ def plan(fidelity, seeds=(1,)):
 def study_plan(path):
     """The speed-vs-error study of a conf/study/*.yaml file:
     {"study": settings, "runs": {run_id: run_config},
-     "points": [{variant, ladder, baseline, angle_deg, run_id, overrides, verification}],
+     "points": [{variant, ladder, baseline, reference, angle_deg, run_id, overrides,
+                 verification}],
      "verification": {verification_id: {"scene": name, "overrides": [...]}}}, where a
     point's `verification` maps each of the study's verification scenes to the run of
-    that scene with the variant's numerics (see `numerics_overrides`)."""
+    that scene with the variant's numerics (see `numerics_overrides`). A variant of
+    another scene than the study's (e.g. one grain instead of 1 % abrasive) names the
+    finest run of that scene as its `reference`; its errors are taken against that run."""
     study = OmegaConf.to_container(OmegaConf.load(path), resolve=True)
     known_keys(study, STUDY_KEYS, "study")
     variants = study["variants"]
@@ -90,11 +93,13 @@ def study_plan(path):
                               f"(e.g. [scene=elastic_bar]), got {scene_overrides!r}")
     runs, points, checks = {}, [], {}
     for name, v in variants.items():
-        known_keys(v, {"ladder", "baseline", "overrides"}, f"study.variants.{name}")
-        baseline = v.get("baseline", study["reference"])
-        if baseline not in variants:
-            raise ConfigError(f"study.variants.{name}.baseline: allowed one of "
-                              f"{sorted(variants)}, got {baseline!r}")
+        known_keys(v, {"ladder", "baseline", "reference", "overrides"}, f"study.variants.{name}")
+        reference = v.get("reference", study["reference"])
+        baseline = v.get("baseline", reference)
+        for key, value in (("reference", reference), ("baseline", baseline)):
+            if value not in variants:
+                raise ConfigError(f"study.variants.{name}.{key}: allowed one of "
+                                  f"{sorted(variants)}, got {value!r}")
         cfgs = [OmegaConf.to_container(_compose(list(study["base"]) + list(v.get("overrides") or [])
                                                 + [f"scene.angle={angle}"]), resolve=True)
                 for angle in study["angles"]]
@@ -109,7 +114,7 @@ def study_plan(path):
             rid = run_id(cfg)
             runs.setdefault(rid, run_config(cfg))
             points.append({"variant": name, "ladder": v["ladder"], "baseline": baseline,
-                           "angle_deg": float(angle), "run_id": rid,
+                           "reference": reference, "angle_deg": float(angle), "run_id": rid,
                            "overrides": " ".join(v.get("overrides") or []),
                            "verification": verification})
     return {"study": study, "runs": runs, "points": points, "verification": checks}

@@ -104,7 +104,9 @@ def test_speed_vs_error_study_table_and_figure(study):
 
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
-    assert jobs["study_run"] == 38 and jobs["study_point"] == 38 and jobs["study_table"] == 1
+    # 27 variants x 2 angles; both figures of the report
+    assert jobs["study_run"] == 54 and jobs["study_point"] == 54 and jobs["study_table"] == 1
+    assert jobs["study_figure"] == jobs["study_convergence_figure"] == 1
 
 
 def replace_once(text, old, new):

@@ -136,3 +136,20 @@ def test_resolved_grains_leave_whole_and_apart(size, cells_per_grain):
         assert (np.ptp(g, axis=0) == size - 1).all()
     grains_expected = 0.01 * n / cells_per_grain
     assert abs(len(groups) - grains_expected) < 4 * math.sqrt(grains_expected)
+
+
+@pytest.mark.parametrize("size, cells_per_grain", [(2, 4), (4, 12)])
+def test_a_resolved_lead_grain_is_one_grain_on_the_axis_at_the_front(size, cells_per_grain):
+    """With lead_abrasive and no drawn abrasive the jet carries exactly one grain: the
+    lattice disc of `size` spacings in the first `size` layers, centred on the jet axis,
+    and lead_id names one of its particles."""
+    inlet = JetInlet(dim=2, dx=DX, speed=300.0, diameter=200e-6, angle_deg=90.0,
+                     standoff=60e-6, concentration=0.0, seed=5, water=(0, 1000.0),
+                     abrasive=(1, 3420.0), first_pid=0, grain_size=size, lead_abrasive=True)
+    emitted = [inlet.emit(k * DX / 300.0) for k in range(40)]
+    grain = [(e.x[e.mat == 1, 0], k) for k, e in enumerate(emitted) if (e.mat == 1).any()]
+    assert [k for _, k in grain] == list(range(size))
+    xs = np.concatenate([x for x, _ in grain])
+    assert len(xs) == cells_per_grain
+    assert abs(xs.mean()) < 1e-9 * DX   # symmetric about the axis (x = 0 at 90 deg)
+    assert emitted[0].mat[emitted[0].pid == inlet.lead_id][0] == 1

@@ -135,3 +135,24 @@ def test_time_step_floor_stops_run(material):
     with pytest.raises(SimulationError, match=r"^step 1, .*below the floor .*CFL"):
         solver.step()
     assert solver.steps == 0
+
+
+def test_the_closest_approach_names_its_pair(material):
+    """Two water particles 0.9 spacings apart in a lattice at rest, closing at 20 m/s:
+    the run's closest pair is theirs, at the step it was reached."""
+    x = lattice([0.0, 0.0], [6 * DX, 6 * DX], DX)
+    mid = np.argmin(((x - 3.5 * DX) ** 2).sum(axis=1))
+    x[mid, 0] -= 0.1 * DX
+    v = np.zeros_like(x)
+    v[mid, 0] = -20.0
+    pt = Particles.create(x, v, 1000.0 * DX**2, 1000.0, 0)
+    pt.pid = np.arange(pt.n, dtype=np.int64) + 100
+    left = np.argmin(((x - x[mid] + [0.9 * DX, 0.0]) ** 2).sum(axis=1))
+    solver = Solver(pt, [material("water")], DX, Numerics())
+    for _ in range(3):
+        solver.step()
+    record = solver.closest_approach
+    assert sorted(record["ids"]) == sorted([mid + 100, left + 100])
+    assert record["materials"] == ["water", "water"]
+    assert record["step"] == 3 and record["time_s"] == pytest.approx(solver.t)
+    assert solver.min_pair_distance < 0.9 * DX

@@ -8,7 +8,7 @@ import pytest
 
 from awjpipe.analysis.profiles import Snapshot
 from awjpipe.analysis.speed_vs_error import (COATING, damage_depth, pareto_front, richardson,
-                                             verification_columns)
+                                             table_stage, verification_columns)
 from awjpipe.scenes.geometry import lattice
 from awjpipe.config.checks import ConfigError
 from awjpipe.config.compose import compose_config
@@ -102,10 +102,49 @@ def test_figure_is_drawn_where_no_relative_error_exists(tmp_path):
     import pandas as pd
     from awjpipe.plots.figures import speed_vs_error
     rows = [{"variant": v, "angle_deg": a, "status": "ok", "wall_time_s": w,
-             "is_reference": v == "fine", "is_default": v == "coarse",
+             "is_reference": v == "fine", "is_default": v == "coarse", "reference": "fine",
              "pareto_error": e if a == 90.0 else math.nan, "pareto_comparable": True,
              "on_pareto_front": v != "fine"}
             for a in (30.0, 90.0) for v, w, e in (("coarse", 1.0, 0.5), ("fine", 10.0, 0.0))]
     pd.DataFrame(rows).to_csv(tmp_path / "table.csv", index=False)
     speed_vs_error(tmp_path / "table.csv", tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 1000
+
+
+def test_table_measures_another_scene_against_its_own_finest_run(tmp_path):
+    """A spacing ladder of the study's scene (damaged mass 3 + 0.7 dx^2), a seed variant
+    of the default 10 % off, and a one-grain ladder (5 + dx) with its own reference: the
+    grain runs are measured against their finest run, stay off the Pareto front and get
+    the Richardson limit of their own ladder; the summary states the seed scatter."""
+    import json
+    import pandas as pd
+    values = {"coarse": (4.0, 3.0 + 0.7 * 16), "mid": (2.0, 3.0 + 0.7 * 4), "fine": (1.0, 3.7),
+              "mid_seed_2": (2.0, 1.1 * (3.0 + 0.7 * 4)),
+              "grain_4": (4.0, 9.0), "grain_2": (2.0, 7.0), "grain_1": (1.0, 6.0)}
+    points, paths = [], []
+    for name, (dx, mass) in values.items():
+        grain = name.startswith("grain")
+        points.append({"variant": name, "angle_deg": 90.0, "overrides": "",
+                       "ladder": "single_grain" if grain else
+                       "seed" if "seed" in name else "spacing",
+                       "baseline": "grain_1" if grain else "mid" if "seed" in name else "fine",
+                       "reference": "grain_1" if grain else "fine"})
+        paths.append(tmp_path / f"{name}.json")
+        paths[-1].write_text(json.dumps({
+            "status": "ok", "wall_time_s": 1.0 / dx**3, "dim": 2, "dx_m": dx,
+            "nozzle_diameter_m": 2e-4, "max_depth": 0.0, "width": 0.0, "x_deepest": 0.0,
+            "eroded_mass": 0.0, "damage_depth": 1e-5, "damaged_mass": mass}))
+    study = {"name": "t", "reference": "fine", "default": "mid"}
+    t = table_stage(points, study, paths, tmp_path / "out").set_index("variant")
+    assert t.loc["grain_2", "damaged_mass_rel_error_vs_reference"] == pytest.approx(1.0 / 6.0)
+    assert t.loc["mid", "damaged_mass_rel_error_vs_reference"] == pytest.approx(2.1 / 3.7)
+    assert not t.loc[["grain_4", "grain_2", "grain_1"], "pareto_comparable"].any()
+    assert t.loc[["coarse", "mid", "mid_seed_2"], "pareto_comparable"].all()
+    assert t.loc["grain_4", "damaged_mass_richardson"] == pytest.approx(5.0)
+    assert t.loc["mid_seed_2", "damaged_mass_richardson"] == pytest.approx(3.0)
+    summary = pd.read_csv(tmp_path / "out" / "summary.csv")
+    assert summary["seed_runs"].tolist() == [1]
+    assert summary["damaged_mass_seed_scatter"].iloc[0] == pytest.approx(0.1)
+    from awjpipe.plots.figures import convergence
+    convergence(tmp_path / "out" / "table.csv", tmp_path / "convergence.png")
+    assert (tmp_path / "convergence.png").stat().st_size > 1000

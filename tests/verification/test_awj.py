@@ -53,8 +53,12 @@ def test_normal_impact_draft_is_sound(normal_draft):
                 assert np.isfinite(f[name][field][...]).all()
     assert run["count_in"]["abrasive"] > 0 and run["count_in"]["water"] > 0
     diag = run["diagnostics"]
-    # measured 0.17 dx (the plain numerics: above 0.3); the guard stops a run at 0.1
+    # measured 0.17 dx, two water particles one layer apart at 1.99 us (the plain
+    # numerics: above 0.3); the guard stops a run at 0.1
     assert 0.15 < diag["min_pair_distance_dx"] < 1.0
+    closest = diag["closest_pair"]
+    assert len(set(closest["ids"])) == 2 and 0.0 < closest["time_s"] <= 2.0e-6
+    assert set(closest["materials"]) <= {"water", "abrasive", "zro2"}
     assert 1.0 <= diag["max_density_ratio"]["water"] < 1.5
     assert diag["energy_error_history"] and abs(diag["energy_error_history"][-1][1]) < 0.05
 
@@ -126,12 +130,6 @@ def test_bad_awj_config_names_the_key(compose, tmp_path, override, key):
     with pytest.raises(ConfigError, match=f"^{key}:"):
         run_scene(compose(["case=B", override]), tmp_path)
     assert not (tmp_path / "particles.h5").exists() and not (tmp_path / "run.json").exists()
-
-
-def test_a_lead_grain_is_one_particle(compose, tmp_path):
-    with pytest.raises(ConfigError, match="^scene.lead_abrasive:"):
-        run_scene(compose(["case=B", "scene.lead_abrasive=true", "scene.abrasive_size=3"]),
-                  tmp_path)
 
 
 @pytest.mark.parametrize("override", ["scene.angel=30",

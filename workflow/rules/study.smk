@@ -4,6 +4,7 @@ rule speed_vs_error:
     input:
         f"{STUDY_OUT}/table.csv",
         f"{STUDY_OUT}/speed_vs_error.png",
+        f"{STUDY_OUT}/convergence.png",
 
 
 rule study_setup:
@@ -110,6 +111,24 @@ rule study_figure:
         args={},
     log:
         f"{STUDY_OUT}/logs/figure.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule study_convergence_figure:
+    input:
+        data=f"{STUDY_OUT}/table.csv",
+        code=PLOT_CODE,
+    output:
+        report(f"{STUDY_OUT}/convergence.png", caption="../report/convergence.rst",
+               category="Speed vs error"),
+    params:
+        figure="convergence",
+        args={},
+    log:
+        f"{STUDY_OUT}/logs/convergence_figure.log",
     conda:
         "../envs/awjpipe.yaml"
     script:

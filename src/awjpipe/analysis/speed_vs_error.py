@@ -10,7 +10,11 @@
   and a Richardson estimate of the converged value from the three finest spacings;
   plus reductions.csv: each reduction the fidelity levels name (conf/fidelity
   `reductions`) beside the error its study variant measured, and summary.csv: the
-  default fidelity's errors, Pareto membership and the 10 % verdict per angle.
+  default fidelity's errors, Pareto membership and the 10 % verdict per angle, beside
+  the seed scatter (the largest error of a `seed` variant against the default: which
+  grains the draw sends). A variant of another scene (one grain, no drawn abrasive) is
+  measured against the finest run of that scene (its `reference`), stays off the
+  Pareto front and has its own Richardson estimate from its ladder.
   Each point also carries the errors of the study's verification scenes run with
   its numerics (`verification_columns`).
 
@@ -134,13 +138,15 @@ def table_stage(plan_points, study, point_paths, out_dir, reductions=None,
     for key in [*METRICS, "dim", "dx_m", "nozzle_diameter_m", "wall_time_s", "message"]:
         if key not in t:
             t[key] = np.nan
+    if "reference" not in t:
+        t["reference"] = study["reference"]
     ok = t["status"] == "ok"
     t["is_default"] = t["variant"] == study["default"]
-    t["is_reference"] = t["variant"] == study["reference"]
+    t["is_reference"] = t["variant"] == t["reference"]
     by_variant = t[ok].set_index(["variant", "angle_deg"])
 
     def other(row, against, key):
-        name = study["reference"] if against == "reference" else row["baseline"]
+        name = row["reference"] if against == "reference" else row["baseline"]
         return by_variant[key].get((name, row["angle_deg"]), math.nan)
 
     for key in METRICS:
@@ -167,10 +173,12 @@ def table_stage(plan_points, study, point_paths, out_dir, reductions=None,
     t["pareto_error"] = errors.max(axis=1, skipna=True)
     t["pareto_error_metrics"] = errors.notna().apply(
         lambda r: ",".join(k for k, v in zip(METRICS, r) if v), axis=1)
-    # the front compares like with like: runs of the reference's dimension (a 3D run's
-    # masses are per run, a 2D run's per metre, so its error has fewer metrics)
-    ref_dim = t.loc[t["is_reference"] & ok, "dim"]
-    t["pareto_comparable"] = ok & (t["dim"] == (ref_dim.iloc[0] if len(ref_dim) else np.nan))
+    # the front compares like with like: runs of the study's scene and of the reference's
+    # dimension (a 3D run's masses are per run, a 2D run's per metre: fewer metrics)
+    study_ref = ok & (t["variant"] == study["reference"])
+    ref_dim = t.loc[study_ref, "dim"]
+    t["pareto_comparable"] = (ok & (t["reference"] == study["reference"])
+                              & (t["dim"] == (ref_dim.iloc[0] if len(ref_dim) else np.nan)))
     t["on_pareto_front"] = False
     for angle, group in t[t["pareto_comparable"]].groupby("angle_deg"):
         t.loc[group.index, "on_pareto_front"] = pareto_front(group["wall_time_s"],
@@ -191,7 +199,7 @@ def table_stage(plan_points, study, point_paths, out_dir, reductions=None,
     with atomic_path(out_dir / "table.nc") as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
     _reductions_table(t, reductions or {}, out_dir / "reductions.csv")
-    _default_summary(t, out_dir / "summary.csv")
+    _default_summary(t, out_dir / "summary.csv", study["default"])
     return t
 
 
@@ -208,13 +216,19 @@ def verification_columns(verification, checks):
     return columns
 
 
-def _default_summary(t, path, target=0.10):
+def _default_summary(t, path, default, target=0.10):
     """Per angle: the default fidelity's errors against the finest run, its place on
-    the Pareto front, and whether depth, width and eroded mass are within `target`
-    (undefined where the finest run has no pit: relative error NaN)."""
+    the Pareto front, whether depth, width and eroded mass are within `target`
+    (undefined where the finest run has no pit: relative error NaN), and the seed
+    scatter: the largest error against the default of a run that differs only in
+    its seed (NaN without such runs)."""
     rows = []
     for _, row in t[t["is_default"]].iterrows():
         errors = {k: row[f"{k}_rel_error_vs_reference"] for k in METRICS}
+        seeds = t[(t["ladder"] == "seed") & (t["baseline"] == default)
+                  & (t["angle_deg"] == row["angle_deg"])]
+        scatter = {f"{k}_seed_scatter": seeds[f"{k}_rel_error_vs_baseline"].max()
+                   for k in METRICS}
         gated = [errors[k] for k in ("max_depth", "width", "eroded_mass")]
         verdict = ("undefined (no pit in this run or the finest)" if any(np.isnan(gated)) else
                    "holds" if max(gated) < target else "does not hold")
@@ -223,27 +237,32 @@ def _default_summary(t, path, target=0.10):
                      "on_pareto_front": bool(row["on_pareto_front"]),
                      **{f"{k}_rel_error": v for k, v in errors.items()},
                      f"depth_width_eroded_mass_within_{target:.0%}": verdict,
+                     "seed_runs": len(seeds), **scatter,
                      **{c: row[c] for c in t.columns if c.startswith("verify_")}})
     with atomic_path(path) as tmp:
         pd.DataFrame(rows).to_csv(tmp, index=False)
 
 
 def _richardson_columns(t):
-    """Richardson estimate per angle and metric from the three finest 2D spacings."""
-    spacing = t[(t["ladder"] == "spacing") & (t["status"] == "ok")]
+    """Richardson estimate per angle and metric from the three finest 2D spacings of the
+    ladder that holds each reference run, given to every row measured against it."""
     for key in METRICS:
         t[f"{key}_richardson"] = math.nan
         t[f"{key}_richardson_order"] = math.nan
-    for angle, group in spacing.groupby("angle_deg"):
-        g = group.sort_values("dx_m", ascending=False).tail(3)
-        dx = g["dx_m"].to_numpy()
-        if len(g) < 3 or not np.allclose(dx[:-1] / dx[1:], 2.0, rtol=1e-6):
-            continue
-        for key in METRICS:
-            p, value = richardson(*g[key].to_numpy())
-            rows = t["angle_deg"] == angle
-            t.loc[rows, f"{key}_richardson"] = value
-            t.loc[rows, f"{key}_richardson_order"] = p
+    ok = t["status"] == "ok"
+    for reference in t["reference"].unique():
+        ladder = t.loc[t["variant"] == reference, "ladder"].iloc[0]
+        spacing = t[ok & (t["ladder"] == ladder) & (t["reference"] == reference)]
+        for angle, group in spacing.groupby("angle_deg"):
+            g = group.sort_values("dx_m", ascending=False).tail(3)
+            dx = g["dx_m"].to_numpy()
+            if len(g) < 3 or not np.allclose(dx[:-1] / dx[1:], 2.0, rtol=1e-6):
+                continue
+            rows = (t["angle_deg"] == angle) & (t["reference"] == reference)
+            for key in METRICS:
+                p, value = richardson(*g[key].to_numpy())
+                t.loc[rows, f"{key}_richardson"] = value
+                t.loc[rows, f"{key}_richardson_order"] = p
     return t
 
 

@@ -2,6 +2,7 @@
 scale (simulation or experiment); ensembles show their spread."""
 
 import json
+import math
 
 import matplotlib
 
@@ -130,9 +131,12 @@ def verification_summary(metrics_paths, out):
 
 def speed_vs_error(table_csv, out, floor=1e-4):
     """Wall time against the largest relative error vs the finest run, one panel per
-    angle; Pareto front joined, default fidelity starred, stopped runs as x at the top."""
+    angle; Pareto front joined, default fidelity starred, stopped runs as x at the top.
+    Only the runs of the default's scene (variants of another scene, e.g. one grain,
+    are in `convergence`)."""
     import pandas as pd
     t = pd.read_csv(table_csv)
+    t = t[t["reference"] == t.loc[t["is_default"], "reference"].iloc[0]]
     angles = sorted(t["angle_deg"].unique())
     fig, axes = plt.subplots(1, len(angles), figsize=(5.5 * len(angles), 4.5), squeeze=False)
     for ax, angle in zip(axes[0], angles):
@@ -174,6 +178,48 @@ def speed_vs_error(table_csv, out, floor=1e-4):
         ax.set_ylabel(f"largest relative error vs finest run [-] (floor {floor:g})")
         ax.set_title(f"{angle:g} deg, 1 % abrasive (simulation scale)", fontsize=9)
         ax.legend(fontsize=6, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def convergence(table_csv, out, metrics=("damage_depth", "damaged_mass")):
+    """Each spacing ladder of the study (the default's scene and, e.g., one grain of
+    fixed size): `metrics` of the final snapshot against the particle spacing, per
+    angle, with the runs that differ only in their seed as open circles; the Richardson
+    estimate (where three spacings allow one) dashed."""
+    import pandas as pd
+    t = pd.read_csv(table_csv)
+    ladder_of = dict(zip(t["variant"], t["ladder"]))
+    seeds = t[(t["ladder"] == "seed") & (t["status"] == "ok")]
+    t = t[t["ladder"].isin(t.loc[t["is_reference"], "ladder"]) & (t["dim"] != 3)]
+    fig, axes = plt.subplots(1, len(metrics), figsize=(5.5 * len(metrics) + 3.5, 4.2),
+                             squeeze=False)
+    for ax, key in zip(axes[0], metrics):
+        scale, unit = (UM, "µm") if key.endswith("depth") else (1.0, "kg/m")
+        for n, ((ladder, angle), g) in enumerate(t.groupby(["ladder", "angle_deg"])):
+            stopped = g.loc[g["status"] != "ok", "variant"]
+            g = g[g["status"] == "ok"].sort_values("dx_m")
+            label = f"{ladder}, {angle:g} deg" + (
+                f" (stopped by the guards: {', '.join(stopped)})" if len(stopped) else "")
+            line, = ax.plot(g["dx_m"] * UM, g[key] * scale, "o-", color=f"C{n}", label=label)
+            # the same run with other grains drawn: the seed scatter
+            other = seeds[(seeds["baseline"].map(ladder_of) == ladder)
+                          & (seeds["angle_deg"] == angle)]
+            ax.scatter(other["dx_m"] * UM, other[key] * scale, facecolors="none",
+                       edgecolors=line.get_color(), s=40,
+                       label=f"  other seeds" if len(other) else None)
+            extrapolated = g[f"{key}_richardson"].iloc[0] if len(g) else math.nan
+            if np.isfinite(extrapolated):
+                ax.axhline(extrapolated * scale, color=line.get_color(), ls="--", lw=0.8)
+        ax.set_xscale("log", base=2)
+        ticks = sorted(t["dx_m"].dropna().unique() * UM)
+        ax.set_xticks(ticks, [f"{v:g}" for v in ticks])
+        ax.set_xlabel("particle spacing dx [µm]")
+        ax.set_ylabel(f"{key.replace('_', ' ')} [{unit}]")
+        ax.set_title(f"{key.replace('_', ' ')} at the last snapshot; dashed: Richardson",
+                     fontsize=9)
+    axes[0][-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)

@@ -72,9 +72,6 @@ def read_config(cfg):
     s["abrasive_size"] = integer(scene, "abrasive_size", "scene", low=1,
                                  high=max(int(round(s["nozzle_diameter"] / s["dx"])), 1),
                                  default=1)
-    if s["abrasive_size"] > 1 and s["lead_abrasive"]:
-        raise ConfigError("scene.lead_abrasive: allowed only with scene.abrasive_size 1 "
-                          f"(one-particle grains), got size {s['abrasive_size']}")
     for key in ("nozzle_diameter", "block_depth"):
         if s[key] / s["dx"] < 3:
             where = "scene" if key == "nozzle_diameter" else "fidelity"
@@ -221,6 +218,7 @@ class Diagnostics:
 
     def summary(self, solver):
         return {"min_pair_distance_dx": solver.min_pair_distance / solver.dx,
+                "closest_pair": solver.closest_approach,
                 "max_density_ratio": self.max_density_ratio,
                 "energy_error_history": self.energy_error[:: max(1, len(self.energy_error) // 200)]}
 

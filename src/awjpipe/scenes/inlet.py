@@ -21,7 +21,9 @@ drawn from numpy's PCG64 seeded by `seed`, so a run is reproducible bit for bit.
 An abrasive particle has the volume of one particle (diameter ~ dx). With
 `lead_abrasive`, the particle of the first (front) layer nearest the jet axis is an
 abrasive particle whatever the draw: a grain whose impact point is known, for the
-edge-strike test.
+edge-strike test. With a resolved grain (below) it is the grain centred on the axis in
+the front layers, placed before any drawn grain: with `concentration` 0 the jet carries
+that one grain, a deterministic impact whose grain size stays fixed while dx changes.
 
 A resolved grain (`grain_size` k > 1 spacings) is the disc (2D) or ball (3D) of lattice
 cells within k/2 of its centre, spanning k consecutive layers: at each layer every
@@ -72,7 +74,8 @@ class JetInlet:
         self.concentration = concentration
         self.water, self.abrasive = water, abrasive   # (material index, density)
         self.rng = np.random.default_rng(seed)
-        self.grains = (_GrainSchedule(cells, grain_size, concentration, self.rng)
+        self.grains = (_GrainSchedule(cells, grain_size, concentration, self.rng,
+                                      lead=lead_abrasive)
                        if grain_size > 1 else None)
         # A pre-filled column: layers "emitted" before t = 0 already run from the inlet
         # to prefill_gap above the surface, so impact starts at once (no flight time).
@@ -100,6 +103,7 @@ class JetInlet:
         pos = np.concatenate([self.centre + self.cross_section + s * self.direction
                               for s in shifts])
         if self.grains is not None:
+            first_layer = self.grains.layer
             grain_flags = np.concatenate([self.grains.next_layer() for _ in shifts])
         n_due = len(pos)
         kept = np.arange(n_due)
@@ -119,7 +123,12 @@ class JetInlet:
             is_abrasive = self.rng.random(n) < self.concentration
         else:
             is_abrasive = grain_flags[kept]
-        if self.lead_abrasive:
+        if self.lead_abrasive and self.grains is not None:
+            # the lead grain's first cell of layer 0, if the back pressure let it out
+            lead = np.nonzero(kept == self.grains.lead_cell)[0] if first_layer == 0 else []
+            self.lead_id = self.next_pid + int(lead[0]) if len(lead) else None
+            self.lead_abrasive = False
+        elif self.lead_abrasive:
             rel = pos - self.centre
             along = rel @ self.direction
             off_axis = np.linalg.norm(rel - along[:, None] * self.direction, axis=1)
@@ -144,7 +153,7 @@ class JetInlet:
 class _GrainSchedule:
     """Which cells of each successive layer belong to a resolved grain of k spacings."""
 
-    def __init__(self, cells, k, concentration, rng):
+    def __init__(self, cells, k, concentration, rng, lead=False):
         self.cells = cells
         self.index = {c: n for n, c in enumerate(cells)}
         half = 0.5 * (k - 1)
@@ -165,6 +174,25 @@ class _GrainSchedule:
         self.layer = 0
         self.claimed = {}   # layer -> set of cross-section cells taken by grains
         self.blocked = {}   # layer -> ... and the cells next to them
+        self.lead_cell = None   # index in layer 0 of the lead grain's first cell
+        if lead:
+            # the anchor whose grain centre lies nearest the nozzle's centre
+            centre = np.mean(cells, axis=0)
+            anchor = min(self.anchors, key=lambda c: float(np.sum(
+                (np.add(c, 0.5 * (k - 1)) - centre) ** 2)))
+            self._claim(anchor)
+            self.lead_cell = min(self.index[c] for c in self.claimed[0])
+
+    def _claim(self, anchor):
+        """Start a grain at `anchor` in the current layer unless it meets another's halo."""
+        cells = self._place(anchor, self.shape)
+        if any(c in self.blocked.get(l, ()) for l, c in cells):
+            return
+        for l, c in cells:
+            self.claimed.setdefault(l, set()).add(c)
+        for l, c in self._place(anchor, self.halo):
+            if l >= self.layer:   # the layer before is already emitted
+                self.blocked.setdefault(l, set()).add(c)
 
     def _place(self, anchor, offsets):
         return [(self.layer + o[0], tuple(a + b for a, b in zip(anchor, o[1:])))
@@ -174,16 +202,8 @@ class _GrainSchedule:
         """Abrasive flags of the next layer's cells, starting new grains at random."""
         draws = self.rng.random(len(self.anchors))
         for anchor, draw in zip(self.anchors, draws):
-            if draw >= self.p_start:
-                continue
-            cells = self._place(anchor, self.shape)
-            if any(c in self.blocked.get(l, ()) for l, c in cells):
-                continue
-            for l, c in cells:
-                self.claimed.setdefault(l, set()).add(c)
-            for l, c in self._place(anchor, self.halo):
-                if l >= self.layer:   # the layer before is already emitted
-                    self.blocked.setdefault(l, set()).add(c)
+            if draw < self.p_start:
+                self._claim(anchor)
         taken = self.claimed.pop(self.layer, set())
         self.blocked.pop(self.layer, None)
         self.layer += 1

@@ -137,6 +137,8 @@ def closest_pair(x, nbr, nnb):
     for i in prange(n):
         for k in range(nnb[i]):
             j = nbr[i, k]
+            if j < i:
+                continue   # the list is symmetric: each pair once, kept at its lower index
             r2 = 0.0
             for d in range(dim):
                 r2 += (x[i, d] - x[j, d]) ** 2

@@ -129,6 +129,7 @@ class Solver:
         self.artificial_stress_work = 0.0
         self.dt_history = []
         self.min_pair_distance = math.inf   # [m], over the run
+        self.closest_approach = None   # where it was: step, time, both particles' ids, materials
         self.dt_limiter_counts = {"cfl": 0, "acceleration": 0, "requested": 0}
         self._width = 32 if self.dim == 2 else 128
         n = particles.n
@@ -242,16 +243,21 @@ class Solver:
         if bad >= 0:
             self._fail(start, f"{_FIELDS_CHECKED[field]} is not finite", pt.pid[bad],
                        pt.mat[bad])
-        self._check_pairs(start)
+        self._check_pairs(start, self.t + dt)
         self.t += dt
         self.steps += 1
         self.particle_steps += pt.n
         return dt
 
-    def _check_pairs(self, start):
+    def _check_pairs(self, start, t_end):
         pt = self.particles
         i, j, r = closest_pair(pt.x, self.nbr, self.nnb)
-        self.min_pair_distance = min(self.min_pair_distance, r)
+        if r < self.min_pair_distance:
+            self.min_pair_distance = r
+            self.closest_approach = {
+                "step": self.steps + 1, "time_s": t_end,
+                "ids": [int(pt.pid[i]), int(pt.pid[j])],
+                "materials": [self.materials[int(pt.mat[k])].name for k in (i, j)]}
         floor = self.num.pair_distance_floor * self.dx
         if r < floor:
             self._fail(start, f"particles {int(pt.pid[i])} and {int(pt.pid[j])} are "

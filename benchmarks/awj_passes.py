@@ -1,0 +1,104 @@
+"""Where an AWJ step's time goes: each pass of the SPH core timed on a real impact state.
+
+Runs the AWJ scene (default: case B, standard fidelity, 60 deg) to a short time, keeps
+its solver, and reports the median over --repeats calls of each pass a step makes
+(the predictor-corrector evaluates the rates twice per step; the pair guard, the state
+update and the neighbour rebuild once or twice), plus the particle counts. The run
+itself (compile or cache load included) is reported separately.
+
+    python benchmarks/awj_passes.py [--duration 3e-7] [--repeats 30] [--set KEY=VALUE ...]
+"""
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+from tempfile import TemporaryDirectory
+
+from awjpipe.cli import run_scene
+from awjpipe.config.compose import compose_config
+from awjpipe.io.atomic import write_json
+from awjpipe.materials import params as P
+from awjpipe.materials.constitutive import update_state
+from awjpipe.sph import solver as solver_module
+from awjpipe.sph.equations import INTERFACE_VISCOSITY, pair_rates, solid_gradients
+from awjpipe.sph.neighbours import closest_pair
+
+
+def solver_after(overrides):
+    """(solver, wall time of the run [s]) of an AWJ run with `overrides`."""
+    kept = {}
+    run_until = solver_module.Solver.run_until
+
+    def keep(self, t_end, callback=None):
+        kept["solver"] = self
+        return run_until(self, t_end, callback)
+
+    solver_module.Solver.run_until = keep
+    try:
+        with TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            run_scene(compose_config(overrides), out)
+            wall = time.perf_counter() - t0
+    finally:
+        solver_module.Solver.run_until = run_until
+    return kept["solver"], wall
+
+
+def median_ms(call, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(times)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=3e-7, help="simulated time [s]")
+    ap.add_argument("--repeats", type=int, default=30)
+    ap.add_argument("--set", nargs="*", default=[], help="more Hydra overrides")
+    ap.add_argument("--out", default="results/benchmarks/awj_passes.json")
+    args = ap.parse_args()
+    overrides = ["case=B", "fidelity=standard", "scene.angle=60",
+                 f"fidelity.duration={args.duration}", *args.set]
+    s, wall = solver_after(overrides)
+    pt, num = s.particles, s.num
+    interface = INTERFACE_VISCOSITY[num.interface_viscosity]
+    with_colour = interface == INTERFACE_VISCOSITY["normal"]
+    given = num.gradient_correction or num.hourglass > 0.0 or with_colour
+    passes = {
+        "solid_gradients": lambda: solid_gradients(
+            pt.x, pt.v, pt.mass, pt.rho, pt.mat, s.nbr, s.nnb, s.table, s.kid, s.h,
+            num.gradient_correction, with_colour, s.minv, s.m_own, s.L, s.own_gradient,
+            s.colour, s.fill),
+        "pair_rates": lambda: pair_rates(
+            pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat, s.nbr, s.nnb, s.table,
+            s.kid, s.h, num.av_alpha, num.av_beta, interface, s.w_dx,
+            num.artificial_stress_exponent, num.gradient_correction, num.hourglass, given,
+            s.minv, s.L, s.own_gradient, s.colour, s.fill, s.drho, s.acc, s.de, s.de_visc,
+            s.de_art),
+        "rates (all passes of one evaluation)": s.rates,
+        "update_state": lambda: update_state(s.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage,
+                                             pt.dp, pt.eps_p, pt.eps_rate, pt.p, pt.c, False),
+        "closest_pair (guard)": lambda: closest_pair(pt.x, s.nbr, s.nnb),
+        "neighbour rebuild": s._build_neighbours,
+        "step": s.step,
+    }
+    if not given:
+        del passes["solid_gradients"]
+    rows = {name: median_ms(call, args.repeats) for name, call in passes.items()}
+    solid = int((s.table[pt.mat, P.STRENGTH] != P.STRENGTH_NONE).sum())
+    print(f"{' '.join(overrides)}: {pt.n} particles ({solid} solid), "
+          f"mean neighbours {s.nnb.mean():.1f}; run {wall:.1f} s, {s.steps} steps")
+    for name, ms in rows.items():
+        print(f"  {name:38s} {ms:7.3f} ms (median of {args.repeats})")
+    write_json(Path(args.out), {"overrides": overrides, "particles": pt.n, "solid": solid,
+                                "run_wall_s": wall, "run_steps": s.steps,
+                                "median_ms": rows, "repeats": args.repeats})
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
