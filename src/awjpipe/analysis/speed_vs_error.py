@@ -138,8 +138,6 @@ def table_stage(plan_points, study, point_paths, out_dir, reductions=None,
     for key in [*METRICS, "dim", "dx_m", "nozzle_diameter_m", "wall_time_s", "message"]:
         if key not in t:
             t[key] = np.nan
-    if "reference" not in t:
-        t["reference"] = study["reference"]
     ok = t["status"] == "ok"
     t["is_default"] = t["variant"] == study["default"]
     t["is_reference"] = t["variant"] == t["reference"]

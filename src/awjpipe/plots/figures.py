@@ -208,7 +208,7 @@ def convergence(table_csv, out, metrics=("damage_depth", "damaged_mass")):
                           & (seeds["angle_deg"] == angle)]
             ax.scatter(other["dx_m"] * UM, other[key] * scale, facecolors="none",
                        edgecolors=line.get_color(), s=40,
-                       label=f"  other seeds" if len(other) else None)
+                       label="  other seeds" if len(other) else None)
             extrapolated = g[f"{key}_richardson"].iloc[0] if len(g) else math.nan
             if np.isfinite(extrapolated):
                 ax.axhline(extrapolated * scale, color=line.get_color(), ls="--", lw=0.8)
