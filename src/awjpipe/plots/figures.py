@@ -5,6 +5,7 @@ import json
 import math
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -392,7 +393,9 @@ def two_scale_speed_vs_error(table_csv, out, floor=1e-4):
         ax.axhline(0.10, color="grey", ls=":", label="10 %")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time on 2 cores [s] (library + evolution)")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ax.set_xlabel("summed wall time of its runs [s] (library + evolution)")
         ax.set_ylabel("largest relative error vs finest [-]")
         ax.set_title(f"two-scale, case B, {angle:g}°", fontsize=9)
         ax.legend(fontsize=6)
