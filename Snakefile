@@ -1,25 +1,29 @@
 # awjpipe: setup -> simulate -> profiles -> scale -> erosion_fit -> figures (+ report).
 # The sweep (cases, angles, concentrations) comes from the Hydra configs in conf/
-# (awjpipe.workflow.plan); nothing is listed twice here.
+# (awjpipe.plan.plan); nothing is listed twice here.
 #   snakemake all --cores 2                         # recommended fidelity (standard)
 #   snakemake all --cores 2 --config fidelity=draft # fast look
 #   snakemake all --report results/report.html      # the figure report
 #   snakemake speed_vs_error --cores 2              # speed against error (conf/study)
 
-from awjpipe.workflow import impact_plan, plan
+from snakemake.utils import validate
+
+from awjpipe.plan import impact_plan, plan
 from awjpipe.config.compose import compose_config
 
-FIDELITY = str(config.get("fidelity", "standard"))
-SEEDS = [int(s) for s in str(config.get("seeds", "1")).split(",")]
-SCENES = str(config.get(
-    "verification", "water_hammer,elastic_bar,oscillating_plate,rings,jh2_point,slip,spall")).split(",")
+configfile: "workflow/config.yaml"
+validate(config, "workflow/schemas/config.schema.yaml")
+
+FIDELITY = str(config["fidelity"])
+SEEDS = [int(s) for s in str(config["seeds"]).split(",")]
+SCENES = str(config["verification"]).split(",")
 PLAN = plan(FIDELITY, SEEDS)
 IMPACT = impact_plan(FIDELITY)
 _COMPOSED = compose_config([f"fidelity={FIDELITY}"])
 ANALYSIS, PROCESS = _COMPOSED["analysis"], _COMPOSED["process"]
 # the fidelity's keys the two-scale stages read (a change to another reruns none of them)
 PROCESS_CELLS = {k: _COMPOSED["fidelity"][k] for k in ("process_dx", "process_dx_3d")}
-ROOT = str(config.get("out", "results"))
+ROOT = str(config["out"])
 OUT = f"{ROOT}/{FIDELITY}"
 
 report: "workflow/report/workflow.rst"

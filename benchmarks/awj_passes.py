@@ -21,7 +21,9 @@ from awjpipe.io.atomic import write_json
 from awjpipe.materials import params as P
 from awjpipe.materials.constitutive import update_state
 from awjpipe.sph import solver as solver_module
-from awjpipe.sph.equations import INTERFACE_VISCOSITY, pair_rates, solid_gradients
+from awjpipe.sph.equations import pair_rates
+from awjpipe.sph.fields import Gradients, Neighbours, PairState, Rates
+from awjpipe.sph.gradient_correction import solid_gradients
 from awjpipe.sph.neighbours import closest_pair
 
 
@@ -64,21 +66,16 @@ def main():
     overrides = ["case=B", "fidelity=standard", "scene.angle=60",
                  f"fidelity.duration={args.duration}", *args.set]
     s, wall = solver_after(overrides)
-    pt, num = s.particles, s.num
-    interface = INTERFACE_VISCOSITY[num.interface_viscosity]
-    with_colour = interface == INTERFACE_VISCOSITY["normal"]
-    given = num.gradient_correction or num.hourglass > 0.0 or with_colour
+    pt = s.particles
+    state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat)
+    nb = Neighbours(s.nbr, s.nnb)
+    grad = Gradients(s.minv, s.m_own, s.L, s.own_gradient, s.colour, s.fill)
+    out = Rates(s.drho, s.acc, s.de, s.de_visc, s.de_art)
+    opt = s.pair_options()
+    given = opt.gradients_given
     passes = {
-        "solid_gradients": lambda: solid_gradients(
-            pt.x, pt.v, pt.mass, pt.rho, pt.mat, s.nbr, s.nnb, s.table, s.kid, s.h,
-            num.gradient_correction, with_colour, s.minv, s.m_own, s.L, s.own_gradient,
-            s.colour, s.fill),
-        "pair_rates": lambda: pair_rates(
-            pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat, s.nbr, s.nnb, s.table,
-            s.kid, s.h, num.av_alpha, num.av_beta, interface, s.w_dx,
-            num.artificial_stress_exponent, num.gradient_correction, num.hourglass, given,
-            s.minv, s.L, s.own_gradient, s.colour, s.fill, s.drho, s.acc, s.de, s.de_visc,
-            s.de_art),
+        "solid_gradients": lambda: solid_gradients(state, nb, s.table, opt, grad),
+        "pair_rates": lambda: pair_rates(state, nb, s.table, opt, grad, out),
         "rates (all passes of one evaluation)": s.rates,
         "update_state": lambda: update_state(s.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage,
                                              pt.dp, pt.eps_p, pt.eps_rate, pt.p, pt.c, False),

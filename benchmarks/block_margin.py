@@ -28,7 +28,8 @@ def pit_measures(run_dir, analysis):
         x = last["position"][...]
         mat, dmg = last["material"][...], last["damage"][...]
     run = json.loads((run_dir / "run.json").read_text())
-    pit = profiles_stage(run_dir, analysis).isel(snapshot=-1)
+    pit = profiles_stage(run_dir, analysis, run_dir / "profiles.nc",
+                         run_dir / "profiles.csv").isel(snapshot=-1)
     broken = (mat == COATING) & (dmg >= 1.0)
     mass = run["mass_in_kg"]["zro2"] / max(int((mat == COATING).sum()), 1)
     return {"pit_max_depth_m": float(pit["max_depth_physical"]),

@@ -28,7 +28,8 @@ def measure(name, fidelity, numerics, root, extra=()):
     out = Path(root) / name
     run_scene(cfg, out)
     run = json.loads((out / "run.json").read_text())
-    last = profiles_stage(out, cfg["analysis"]).isel(snapshot=-1)
+    last = profiles_stage(out, cfg["analysis"], out / "profiles.nc",
+                          out / "profiles.csv").isel(snapshot=-1)
     history = np.array(run["diagnostics"]["energy_error_history"])
     drift = np.polyfit(history[:, 0] * 1e6, history[:, 1], 1)[0] if len(history) > 2 else np.nan
     return {"case": name, "wall_s": round(run["wall_time_s"], 1), "steps": run["steps"],

@@ -1,5 +1,5 @@
 # ZrO2 top coat: JH-2 (paper Table 1, sec. 2.2.3). Values the paper does not give
-# (beta, sfmax, epsi, fs, efmin) are configuration; see shared physics notes sec. 2.
+# (beta, sfmax, epsi, fs, efmin) are configuration; see docs/physics.md sec. 2.
 description: ZrO2 thermal barrier top coat
 density: 5850.0            # kg/m^3
 shear_modulus: 95.31e9     # Pa

@@ -6,7 +6,7 @@ defaults:
   - /material@materials.water: water
   - /material@materials.abrasive: abrasive
   - /material@materials.zro2: zro2
-  # the numerics that pass the slip and spall scenes (README, "Water sliding over the coating")
+  # the numerics that pass the slip and spall scenes (docs/model.md, "Water sliding over the coating")
   - override /sph@_global_.sph: corrected_frictionless
   - _self_
 name: awj
@@ -32,7 +32,7 @@ materials:
     # Elastic, as the paper's grains (sec. 2.2.3). A grain of one particle resolves no
     # strain, so it carries only its pressure (and no tension against the water around
     # it), but as a solid it meets the coating by contact; `strength: none` makes it a
-    # fluid to the code, which damages nothing (README, "Speed against error").
+    # fluid to the code, which damages nothing (docs/speed-vs-error.md).
     strength: elastic
     pressure_cutoff: 0.0
     density_floor: 1.0

@@ -1,6 +1,6 @@
 # Water column striking a rigid wall or an elastic ZrO2 block (2D plane strain).
 # Closed form: rigid wall p = rho0 Us up on the water Hugoniot; ZrO2 by impedance
-# match with Z = rho c_L (shared physics notes sec. 4).
+# match with Z = rho c_L (docs/physics.md sec. 4).
 defaults:
   - /material@materials.water: water
   - /material@materials.zro2: zro2

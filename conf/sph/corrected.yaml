@@ -1,4 +1,4 @@
-# Kernel-corrected SPH for solids with hourglass damping (README, "Kernel-corrected solids"):
+# Kernel-corrected SPH for solids with hourglass damping (docs/model.md, "Kernel-corrected solids"):
 # the default numerics with two switches on.
 defaults:
   - default

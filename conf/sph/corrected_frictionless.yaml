@@ -1,5 +1,5 @@
 # Kernel-corrected solids with the frictionless water-solid viscosity: the numerics
-# that pass the slip scene (README, "Water sliding over the coating").
+# that pass the slip scene (docs/model.md, "Water sliding over the coating").
 defaults:
   - corrected
   - _self_

@@ -14,7 +14,7 @@ from awjpipe import __version__
 from awjpipe.config.checks import ConfigError
 from awjpipe.config.store import register_schemas
 from awjpipe.io.atomic import write_json
-from awjpipe.materials.catalog import CONF_DIR
+from awjpipe.config import CONF_DIR
 from awjpipe.scenes import SCENES
 from awjpipe.sph.solver import SimulationError
 
@@ -88,7 +88,9 @@ def profiles_main(argv=None):
     ap.add_argument("overrides", nargs="*", help="e.g. analysis.depth_threshold=5e-6")
     args = ap.parse_args(argv)
     _stage("awjpipe-profiles",
-           lambda: profiles_stage(args.run_dir, _analysis_config(args.overrides)))
+           lambda: profiles_stage(args.run_dir, _analysis_config(args.overrides),
+                                  Path(args.run_dir) / "profiles.nc",
+                                  Path(args.run_dir) / "profiles.csv"))
 
 
 def erosion_fit_main(argv=None):
@@ -102,7 +104,9 @@ def erosion_fit_main(argv=None):
     ap.add_argument("--set", nargs="*", default=[], help="analysis overrides")
     args = ap.parse_args(argv)
     _stage("awjpipe-erosion-fit",
-           lambda: erosion_fit_stage(args.profiles, _analysis_config(args.set), args.out_dir))
+           lambda: erosion_fit_stage(args.profiles, _analysis_config(args.set),
+                                     Path(args.out_dir) / "erosion_fit.nc",
+                                     Path(args.out_dir) / "erosion_fit.csv"))
 
 
 def simulate_main(argv=None):

@@ -3,15 +3,35 @@
 `fastmath` is off on purpose: the verification tests compare parallel and serial
 runs to 1e-12 and check momentum conservation to round-off, which reassociated
 floating-point sums would break.
+
+The compiled kernels are cached in a directory named by a hash of the jitted
+packages' source (sph/, materials/ and this file): numba invalidates a cached function
+when its own file changes, not when a function or constant it uses from another
+module does, and the pair loop calls one module per term. A user's NUMBA_CACHE_DIR
+takes precedence.
 """
 
+import hashlib
 import os
+from pathlib import Path
 
 # Idle OpenMP workers must sleep, not spin: between parallel kernels the main thread
 # runs NumPy bookkeeping, and spinning workers halved its speed on 2 cores.
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 import numba  # noqa: E402
+
+
+def _source_cache_dir():
+    root = Path(__file__).parent
+    digest = hashlib.sha256()
+    for path in sorted([root / "jit.py", *root.glob("sph/*.py"), *root.glob("materials/*.py")]):
+        digest.update(path.relative_to(root).as_posix().encode() + path.read_bytes())
+    return root / "__pycache__" / f"numba-{digest.hexdigest()[:16]}"
+
+
+if not numba.config.CACHE_DIR:
+    numba.config.CACHE_DIR = str(_source_cache_dir())
 
 _FLAGS = dict(cache=True, fastmath=False, error_model="numpy", nogil=True)
 

@@ -42,6 +42,7 @@ def pipeline(tmp_path_factory):
     return out, cfg
 
 
+@pytest.mark.slow
 def test_whole_dag_produces_figures_and_claims(pipeline):
     out, _ = pipeline
     for name in FIGURES:
@@ -59,6 +60,7 @@ def test_whole_dag_produces_figures_and_claims(pipeline):
     assert float(summary.loc["eta", "value"]) > 0
 
 
+@pytest.mark.slow
 def test_report_is_generated(pipeline, study, tmp_path):
     _, cfg = pipeline
     report = tmp_path / "report.html"
@@ -77,6 +79,7 @@ def study(pipeline):
     return out / "study" / "test"
 
 
+@pytest.mark.slow
 def test_speed_vs_error_study_table_and_figure(study):
     t = pd.read_csv(study / "table.csv")
     assert sorted(t["variant"]) == sorted(["dx_20um", "test", "dx_5um", "cfl_0.15",
@@ -110,6 +113,7 @@ def test_speed_vs_error_study_table_and_figure(study):
     assert summary[bar].iloc[0] == by_variant.loc["test", bar]
 
 
+@pytest.mark.slow
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
     # 27 variants x 2 angles; both figures of the report
@@ -135,6 +139,7 @@ def plan_after_edit(cfg, path, edit, target="all"):
         os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
 
+@pytest.mark.slow
 def test_editing_one_case_reruns_only_its_chain(pipeline):
     """An edit that leaves the physics alone (a comment) reruns case A's analysis and
     the figures that use it; the shared simulations stay. (Snakemake compares
@@ -146,6 +151,7 @@ def test_editing_one_case_reruns_only_its_chain(pipeline):
                     "all": 1}
 
 
+@pytest.mark.slow
 def test_editing_the_3d_duration_reruns_only_the_3d_run(pipeline):
     """The 3D SPH run is its own target (`sph_3d`): `all` does not wait for it."""
     _, cfg = pipeline
@@ -158,6 +164,7 @@ def test_editing_the_3d_duration_reruns_only_the_3d_run(pipeline):
     assert jobs == {"setup": 1, "simulate": 1, "profiles": 1, "sph_3d": 1}
 
 
+@pytest.mark.slow
 def test_editing_one_verification_scene_reruns_only_that_scene(pipeline):
     _, cfg = pipeline
     jobs = plan_after_edit(cfg, "src/awjpipe/scenes/jh2_point.py",
@@ -165,6 +172,7 @@ def test_editing_one_verification_scene_reruns_only_that_scene(pipeline):
     assert jobs == {"verify": 1, "verification_summary": 1, "all": 1}
 
 
+@pytest.mark.slow
 def test_editing_the_analysis_reruns_no_simulation(pipeline):
     _, cfg = pipeline
     jobs = plan_after_edit(cfg, "conf/analysis/default.yaml",
@@ -174,6 +182,7 @@ def test_editing_the_analysis_reruns_no_simulation(pipeline):
     assert not {"setup", "simulate", "verify", "impact_run"} & set(jobs)
 
 
+@pytest.mark.slow
 def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
     """A new calibration datum reruns the calibration and what reads eta: no SPH run,
     no impact run, no SPH profile."""
@@ -184,6 +193,7 @@ def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
     assert not {"simulate", "impact_run", "profiles", "impact_table", "verify"} & set(jobs)
 
 
+@pytest.mark.slow
 def test_default_dry_run_lists_every_target(tmp_path):
     text = snakemake("all", "-n", "--config", f"out={tmp_path}")
     jobs = planned_jobs(text)
@@ -192,3 +202,19 @@ def test_default_dry_run_lists_every_target(tmp_path):
     assert jobs["impact_run"] == 54 + 6 + 3 and jobs["evolve"] == 7 and jobs["footprint"] == 5
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text
+
+
+def test_a_misspelt_or_out_of_range_config_is_refused():
+    for setting, message in (("fidelty=draft", "'fidelty' was unexpected"),
+                             ("fidelity=bogus", "'bogus' is not one of"),
+                             ("seeds=1,x", "does not match")):
+        proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "all", "--config",
+                               setting], cwd=REPO, capture_output=True, text=True, timeout=120)
+        assert proc.returncode != 0 and message in proc.stdout + proc.stderr, setting
+
+
+def test_building_the_dag_does_not_import_numba():
+    """The Snakefile's imports stay light, so that `snakemake -n` does not load the SPH core."""
+    code = ("import sys, awjpipe.plan, awjpipe.config.compose; "
+            "sys.exit('numba' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", code], cwd=REPO).returncode == 0

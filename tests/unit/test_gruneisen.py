@@ -1,4 +1,4 @@
-"""Mie-Grueneisen EOS on the Hugoniot and at rest (physics notes sec. 3)."""
+"""Mie-Grueneisen EOS on the Hugoniot and at rest (docs/physics.md sec. 3)."""
 
 import pytest
 
@@ -24,7 +24,7 @@ def test_pressure_on_hugoniot_is_rho0_us_up(material, name, up, us_check, p_chec
     p_h = rho0 * us * up
     e_h = 0.5 * p_h * eta  # Rankine-Hugoniot energy per reference volume
     assert gruneisen_pressure(*args, mu, e_h) == pytest.approx(p_h, rel=1e-9)
-    assert us == pytest.approx(us_check, abs=0.05)   # physics notes, printed to 0.1 m/s
+    assert us == pytest.approx(us_check, abs=0.05)   # docs/physics.md sec. 3, printed to 0.1 m/s
     assert p_h == pytest.approx(p_check, rel=2e-3)
 
 

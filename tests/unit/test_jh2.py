@@ -1,5 +1,5 @@
 """JH-2 at a material point: strengths, fracture strain, bulking and the update,
-against the formulas written out here and the check table of physics notes sec. 2."""
+against the formulas written out here and the check table of docs/physics.md sec. 2."""
 
 import math
 import warnings
@@ -19,7 +19,7 @@ A, B, M, N, HEL, PHEL, D1, D2, T, K1, G = (0.93, 0.31, 0.6, 0.6, 2.79e9, 1.46e9,
                                            0.2e9, 130.95e9, 95.31e9)
 SIGMA_HEL = 1.5 * (HEL - PHEL)
 T_STAR = T / PHEL
-TABLE = [  # P*, sigma_i [GPa], sigma_f [GPa], eps_f  (physics notes sec. 2)
+TABLE = [  # P*, sigma_i [GPa], sigma_f [GPa], eps_f  (docs/physics.md sec. 2)
     (0.0, 0.5629, 0.0, 0.000685),
     (0.5, 1.4155, 0.4080, 0.003185),
     (1.0, 2.0039, 0.6185, 0.005685),

@@ -43,7 +43,7 @@ def test_gradient_factor_is_dw_dr_over_r(kernel, dim):
 
 
 def test_symmetric_eigen3_matches_numpy():
-    from awjpipe.sph.equations import symmetric_eigen3
+    from awjpipe.sph.tensor import symmetric_eigen3
     rng = np.random.default_rng(5)
     for _ in range(50):
         a = rng.normal(size=(3, 3))

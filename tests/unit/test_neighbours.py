@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from awjpipe.sph.neighbours import CellGrid, brute_force_pairs, neighbour_list
+from awjpipe.sph.neighbours import CellGrid, neighbour_list
+
+
+def brute_force_pairs(x, radius):
+    """All ordered pairs (i, j), i != j, closer than radius: the O(N^2) reference."""
+    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
+    i, j = np.nonzero(d2 < radius * radius)
+    return {(a, b) for a, b in zip(i.tolist(), j.tolist()) if a != b}
 
 
 @pytest.mark.parametrize("dim", [2, 3])

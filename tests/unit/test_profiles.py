@@ -31,7 +31,7 @@ def synthetic(dim, dx, criterion, width=400e-6, thickness=100e-6):
         x[cut, -1] += 0.5 * thickness + 2 * width   # thrown clear of the block
     pos = np.zeros((len(x), 3))
     pos[:, :dim] = x
-    return Snapshot(pos, np.full(len(x), 2), damage, density, 0.0, dim)
+    return Snapshot(pos, np.full(len(x), 2), damage, density, 0.0, dim, coating=2)
 
 
 @pytest.mark.parametrize("dim, dx", [(2, 5e-6), (3, 5e-6)])

@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 
 from awjpipe.analysis.profiles import Snapshot
-from awjpipe.analysis.speed_vs_error import (COATING, damage_depth, pareto_front, richardson,
+from awjpipe.analysis.speed_vs_error import (damage_depth, pareto_front, richardson,
                                              table_stage, verification_columns)
 from awjpipe.scenes.geometry import lattice
 from awjpipe.config.checks import ConfigError
 from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import CONF_DIR
-from awjpipe.workflow import numerics_overrides, study_plan
+from awjpipe.plan import numerics_overrides, study_plan
 
 
 def test_richardson_recovers_order_and_limit():
@@ -36,14 +36,14 @@ def test_damage_depth_follows_the_fracture_from_the_surface_not_the_bottom():
     column = (np.abs(xz[:, 0]) < dx) & (xz[:, 1] > -4 * dx)
     bottom = xz[:, 1] < -14 * dx
     damage = np.where(column | bottom, 1.0, 0.3)
-    snap = Snapshot(np.column_stack([xz, np.zeros(len(xz))]), np.full(len(xz), COATING),
-                    damage, np.ones(len(xz)), 0.0, 2)
+    snap = Snapshot(np.column_stack([xz, np.zeros(len(xz))]), np.zeros(len(xz), int),
+                    damage, np.ones(len(xz)), 0.0, 2, coating=0)
     assert damage_depth(snap, dx) == pytest.approx(3.5 * dx)
     # with the column joined to the bottom row the fracture runs through the block
     damage[np.abs(xz[:, 0]) < dx] = 1.0
     assert damage_depth(snap, dx) == pytest.approx(14.5 * dx)
     assert damage_depth(Snapshot(snap.position, snap.material, np.zeros(len(xz)),
-                                 snap.density, 0.0, 2), dx) == 0.0
+                                 snap.density, 0.0, 2, 0), dx) == 0.0
 
 
 def test_pareto_front():
@@ -100,7 +100,7 @@ def test_figure_is_drawn_where_no_relative_error_exists(tmp_path):
     """At an angle where the finest run has no pit and no damage every error is NaN:
     the panel says so instead of failing on a log axis with no data."""
     import pandas as pd
-    from awjpipe.plots.figures import speed_vs_error
+    from awjpipe.plots.checks import speed_vs_error
     rows = [{"variant": v, "angle_deg": a, "status": "ok", "wall_time_s": w,
              "is_reference": v == "fine", "is_default": v == "coarse", "reference": "fine",
              "pareto_error": e if a == 90.0 else math.nan, "pareto_comparable": True,
@@ -145,6 +145,6 @@ def test_table_measures_another_scene_against_its_own_finest_run(tmp_path):
     summary = pd.read_csv(tmp_path / "out" / "summary.csv")
     assert summary["seed_runs"].tolist() == [1]
     assert summary["damaged_mass_seed_scatter"].iloc[0] == pytest.approx(0.1)
-    from awjpipe.plots.figures import convergence
+    from awjpipe.plots.checks import convergence
     convergence(tmp_path / "out" / "table.csv", tmp_path / "convergence.png")
     assert (tmp_path / "convergence.png").stat().st_size > 1000

@@ -27,7 +27,7 @@ def by_hand(alpha_deg, beta):
 def test_each_beta_reading_matches_the_formula(alpha):
     beta_velocity = 14.33 - 6.25 * math.sin(2.8 * V)
     beta_angle = 14.33 - 6.25 * math.sin(2.8 * math.radians(alpha))
-    assert beta_velocity == pytest.approx(20.14, abs=5e-3)   # physics notes sec. 5
+    assert beta_velocity == pytest.approx(20.14, abs=5e-3)   # docs/physics.md sec. 5
     for reading, beta in (("velocity", beta_velocity), ("angle", beta_angle),
                           ("constant", 17.0)):
         model = ZengKim(beta=reading, beta_value=17.0)

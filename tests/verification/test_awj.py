@@ -24,6 +24,7 @@ def normal_draft(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_draft_run_writes_readable_outputs(normal_draft):
     for name in ("particles.h5", "particles.xdmf", "run.json", "metrics.json"):
         assert (normal_draft / name).stat().st_size > 0
@@ -41,6 +42,7 @@ def test_draft_run_writes_readable_outputs(normal_draft):
     assert run["simulated_duration_s"] == pytest.approx(2.0e-6)
 
 
+@pytest.mark.slow
 def test_normal_impact_draft_is_sound(normal_draft):
     run = json.loads((normal_draft / "run.json").read_text())
     assert run["penetration_count"] == 0
@@ -63,6 +65,7 @@ def test_normal_impact_draft_is_sound(normal_draft):
     assert diag["energy_error_history"] and abs(diag["energy_error_history"][-1][1]) < 0.05
 
 
+@pytest.mark.slow
 def test_grain_arrivals_are_booked_once_each_near_the_surface(normal_draft):
     """The footprint's input: every abrasive particle at most once, at or below the
     arrival height, no later than the run, no more than came in."""
@@ -78,7 +81,7 @@ def test_grain_arrivals_are_booked_once_each_near_the_surface(normal_draft):
     assert np.all(speed <= 2.0 * 300.0) and np.all(delta <= 0.0)
 
 
-SHORT_CONCENTRATION = 0.1   # many grains in 0.3 us (30 % stops on the guard: README)
+SHORT_CONCENTRATION = 0.1   # many grains in 0.3 us (30 % stops on the guard: docs/limitations.md)
 
 
 def _short(compose, tmp_path, *extra):
@@ -90,6 +93,7 @@ def _short(compose, tmp_path, *extra):
         return {k: g[k][...] for k in g}, json.loads((tmp_path / "run.json").read_text())
 
 
+@pytest.mark.slow
 def test_same_seed_same_arrays_other_seed_other_placement(compose, tmp_path):
     a, run_a = _short(compose, tmp_path / "a")
     b, _ = _short(compose, tmp_path / "b")
@@ -104,6 +108,7 @@ def test_same_seed_same_arrays_other_seed_other_placement(compose, tmp_path):
     assert abs(run_a["count_in"]["abrasive"] - run_c["count_in"]["abrasive"]) < 5 * sigma
 
 
+@pytest.mark.slow
 def test_case_c_snapshots_at_quarters(compose, tmp_path):
     run_scene(compose(["case=C", "fidelity.duration=4e-7"]), tmp_path)
     with h5py.File(tmp_path / "particles.h5") as f:
@@ -112,6 +117,7 @@ def test_case_c_snapshots_at_quarters(compose, tmp_path):
     assert check_xdmf(tmp_path / "particles.xdmf") == []
 
 
+@pytest.mark.slow
 def test_case_a_and_3d_complete(compose, tmp_path):
     run_scene(compose(["case=A", "fidelity.duration=2e-7"]), tmp_path / "a")
     tiny_3d = ["case=B", "scene.angle=60", "fidelity.dim=3", "fidelity.duration=1e-7",
@@ -121,7 +127,8 @@ def test_case_a_and_3d_complete(compose, tmp_path):
     run = json.loads((tmp_path / "b" / "run.json").read_text())
     assert run["dim"] == 3 and run["mass_balance_rel_error"] <= 1e-12
     assert check_xdmf(tmp_path / "b" / "particles.xdmf") == []
-    ds = profiles_stage(tmp_path / "b", compose(["case=B"])["analysis"])
+    ds = profiles_stage(tmp_path / "b", compose(["case=B"])["analysis"],
+                        tmp_path / "b" / "profiles.nc", tmp_path / "b" / "profiles.csv")
     assert ds["top_view_depth"].dims == ("snapshot", "x", "y")
 
 
@@ -168,6 +175,7 @@ def test_cli_config_error_leaves_no_run_dir(tmp_path):
     assert not (tmp_path / "run").exists()
 
 
+@pytest.mark.slow
 def test_multirun_makes_one_run_per_value(tmp_path):
     proc = _cli("-m", "case=B", "fidelity.duration=2e-8", f"hydra.sweep.dir={tmp_path}")
     assert proc.returncode == 0, proc.stderr[-2000:]

@@ -36,7 +36,7 @@ def hard_run(tmp_path_factory):
             cfg = compose_config([f"hard={name}", "fidelity=test", *MODELS[model]])
             out = tmp_path_factory.mktemp(f"{name}_{model}")
             run_scene(cfg, out)
-            ds = profiles_stage(out, cfg["analysis"])
+            ds = profiles_stage(out, cfg["analysis"], out / "profiles.nc", out / "profiles.csv")
             _RUNS[name, model] = (cfg, json.loads((out / "run.json").read_text()), ds, out)
         return _RUNS[name, model]
     return run
@@ -48,11 +48,12 @@ def test_the_suite_has_every_hard_case_of_the_issue():
 
 
 # every case with both models, but the 20 us long run only with the default (it takes
-# 200 s; benchmarks/hard_cases.py measures the plain model's: README, "Stability")
+# 200 s; benchmarks/hard_cases.py measures the plain model's: docs/verification.md, "Stability on hard cases")
 CASES = [(name, model) for model in MODELS for name in HARD
          if not (name == "long_run" and model != "default")]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, model", CASES)
 def test_hard_case_is_stable(hard_run, name, model):
     cfg, run, ds, out = hard_run(name, model)
@@ -74,6 +75,7 @@ def test_hard_case_is_stable(hard_run, name, model):
             assert np.isfinite(ds[f"{key}_{criterion}"].values).all()
 
 
+@pytest.mark.slow
 def test_the_hard_cases_are_what_they_say(hard_run):
     assert hard_run("normal_600")[1]["speed_m_s"] == 600.0
     assert hard_run("grazing_10")[1]["angle_deg"] == 10.0
@@ -91,6 +93,7 @@ def test_the_hard_cases_are_what_they_say(hard_run):
     assert abs(grain[0]) < 2 * run["dx_m"] and abs(grain[-1]) < 2 * run["dx_m"]
 
 
+@pytest.mark.slow
 def test_pre_damaged_coating_starts_and_stays_fractured(hard_run):
     cfg, run, ds, out = hard_run("predamaged")
     with h5py.File(out / "particles.h5") as f:
@@ -101,6 +104,7 @@ def test_pre_damaged_coating_starts_and_stays_fractured(hard_run):
     assert float(ds["max_depth_physical"].values[-1]) < 0.5 * run["block_depth_m"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, model):
     water = hard_run("water_only", model)[1]
@@ -108,6 +112,7 @@ def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, model):
     assert water["eroded_coating_mass_kg"] <= abrasive["eroded_coating_mass_kg"]
 
 
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
     "measured: with the plain model the water-only jet damages MORE coating than the 1 % "
     "jet (damage-weighted mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / "
@@ -118,6 +123,7 @@ def test_plain_water_only_jet_damages_less_than_with_abrasive(hard_run):
     assert water["damage_weighted_coating_mass_kg"] < abrasive["damage_weighted_coating_mass_kg"]
 
 
+@pytest.mark.slow
 def test_water_only_jet_damages_less_than_with_abrasive(tmp_path):
     """Over the draft fidelity's 2 us (in 0.3 us no grain has struck yet): water alone
     leaves the coating intact, grains damage it."""

@@ -8,9 +8,9 @@ import pytest
 from awjpipe.cli import run_scene
 from awjpipe.config.checks import ConfigError
 
-# the kernel-corrected formulation with hourglass damping (README, "Kernel-corrected solids")
+# the kernel-corrected formulation with hourglass damping (docs/model.md, "Kernel-corrected solids")
 CORRECTED = ["sph=corrected"]
-# ... with a frictionless water-solid viscosity (README, "Water sliding over the coating")
+# ... with a frictionless water-solid viscosity (docs/model.md, "Water sliding over the coating")
 FRICTIONLESS = ["sph=corrected_frictionless"]
 
 
@@ -22,33 +22,36 @@ def _run(compose, tmp_path, overrides):
 
 
 @pytest.mark.parametrize("target, speed, closed_form", [
-    ("rigid", 300.0, 650e6), ("zro2", 300.0, 607e6),
-    ("rigid", 150.0, 276e6), ("zro2", 150.0, 261e6),
+    ("rigid", 300.0, 650e6), pytest.param("zro2", 300.0, 607e6, marks=pytest.mark.slow),
+    ("rigid", 150.0, 276e6), pytest.param("zro2", 150.0, 261e6, marks=pytest.mark.slow),
 ])
 def test_water_hammer_plateau(compose, tmp_path, target, speed, closed_form):
     m = _run(compose, tmp_path, ["scene=water_hammer", f"scene.target={target}",
                                  f"scene.speed={speed}"])
     plateau = m["plateau_pressure"]
-    assert plateau["target"] == pytest.approx(closed_form, rel=2e-3)  # physics notes sec. 4
+    assert plateau["target"] == pytest.approx(closed_form, rel=2e-3)  # docs/physics.md sec. 4
     assert abs(plateau["measured"] - plateau["target"]) <= 0.10 * plateau["target"]
     assert m["peak_pressure"]["measured"] >= plateau["measured"]
 
 
+@pytest.mark.slow
 def test_elastic_bar_wave_speed(compose, tmp_path):
     m = _run(compose, tmp_path, ["scene=elastic_bar"])["wave_speed"]
     assert m["target"] == pytest.approx(6641.0, abs=1.0)
     assert abs(m["measured"] - m["target"]) <= 0.03 * m["target"]
 
 
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
     "known miss of the default numerics: +24 % at 8 layers, +13.6 % at 16 (free surfaces "
-    "and zero-energy modes); sph=corrected passes at 16 layers (next test, README)"))
+    "and zero-energy modes); sph=corrected passes at 16 layers (next test, docs/verification.md)"))
 def test_oscillating_plate_period_default_numerics(compose, tmp_path):
     m = _run(compose, tmp_path, ["scene=oscillating_plate"])["period"]
     assert m["target"] == pytest.approx(0.254, abs=5e-4)
     assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
 
 
+@pytest.mark.slow
 def test_oscillating_plate_period(compose, tmp_path):
     """Kernel-corrected SPH with hourglass damping at 16 layers; a tenth of GMS's
     artificial stress is kept against the slow growth of a mode that took energy from
@@ -59,6 +62,7 @@ def test_oscillating_plate_period(compose, tmp_path):
     assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("numerics", [[], CORRECTED], ids=["standard", "corrected"])
 def test_rings_rebound_whole(compose, tmp_path, numerics):
     m = _run(compose, tmp_path, ["scene=rings", *numerics])
@@ -106,6 +110,7 @@ PRESSURE_ONLY_ALUMINA = ["scene.flyer=abrasive", "scene.materials.abrasive.stren
                          "+scene.materials.abrasive.pressure_cutoff=0.0"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("numerics", [[], FRICTIONLESS], ids=["default", "corrected_frictionless"])
 @pytest.mark.parametrize("flyer, c_flyer, rho_flyer", [
     ([], 6641.0, 5850.0), (PRESSURE_ONLY_ALUMINA, 9003.0, 3420.0),

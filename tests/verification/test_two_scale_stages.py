@@ -80,7 +80,8 @@ def chain(tmp_path_factory):
     for key, fp in footprints.items():
         case = "A" if key[1] == 0.03 else "B"
         out = root / "cases" / f"{key[0]:g}_{key[1]:g}"
-        evolve_stage(fp, table, cal, cfg["process"], cfg["fidelity"], cfg["analysis"], case, out)
+        evolve_stage(fp, table, cal, cfg["process"], cfg["fidelity"], cfg["analysis"], case,
+                     out / "profiles.nc", out / "profiles.csv")
         profiles[key] = out / "profiles.nc"
     return {"root": root, "table": table, "cal": cal, "profiles": profiles, "cfg": cfg}
 
@@ -111,10 +112,11 @@ def test_evolved_pits_feed_the_scaling_fit_and_claims_stages(chain):
         assert 0.4 * section < centre <= 1.001 * section
         assert ds["removal_per_abrasive_mass"].values[-1] > 0
     b = [profiles[(a, 0.01)] for a in (30.0, 45.0, 60.0, 90.0)]
-    case_stage("B", b, root / "B")
-    case_stage("A", [profiles[(30.0, 0.01)], profiles[(30.0, 0.03)]], root / "A")
-    case_stage("C", [profiles[(30.0, 0.01)]], root / "C")
-    erosion_fit_stage(b, chain["cfg"]["analysis"], root / "fit", criterion="two_scale")
+    for case, paths in (("B", b), ("A", [profiles[(30.0, 0.01)], profiles[(30.0, 0.03)]]),
+                        ("C", [profiles[(30.0, 0.01)]])):
+        case_stage(case, paths, root / case / "scaled.nc", root / case / "summary.csv")
+    erosion_fit_stage(b, chain["cfg"]["analysis"], root / "fit/erosion_fit.nc",
+                      root / "fit/erosion_fit.csv", criterion="two_scale")
     table = evaluate(root / "A/scaled.nc", root / "B/scaled.nc", root / "C/scaled.nc",
                      root / "fit/erosion_fit.nc", criterion="two_scale")
     verdicts = dict(zip(table["claim"], table["verdict"]))

@@ -4,8 +4,8 @@ import glob
 import json
 from pathlib import Path
 
-from awjpipe.workflow import (awj_numerics_overrides, plan, study_fidelity, study_plan,
-                              two_scale_study_plan)
+from awjpipe.plan import (awj_numerics_overrides, plan, study_fidelity, study_plan,
+                          two_scale_study_plan)
 
 # A run depends on the SPH core, the materials, the I/O and its own scene's modules, so
 # a change to one verification scene reruns that scene alone.
@@ -29,7 +29,7 @@ IMPACT_CODE = scene_code("impact") + ["src/awjpipe/analysis/removal.py",
                                       "src/awjpipe/analysis/profiles.py"]
 TWO_SCALE_CODE = sorted(glob.glob("src/awjpipe/twoscale/*.py"))
 ANALYSIS_CODE = [f"src/awjpipe/analysis/{m}.py" for m in ("profiles", "stages", "zeng_kim", "fits")]
-PLOT_CODE = ["src/awjpipe/plots/figures.py"]
+PLOT_CODE = ["src/awjpipe/plots/figures.py", "src/awjpipe/plots/checks.py"]
 FIGURE_NAMES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration",
                 "profiles_in_time", "erosion_rate_vs_angle", "verification_summary",
                 "impact_library"]
@@ -51,7 +51,7 @@ def case_profiles(case):
 
 # The speed-vs-error study: its plan (every variant at every angle) is composed only
 # when a study target is in the DAG, since that takes a few seconds.
-STUDY_FILE = str(config.get("study", "conf/study/speed_vs_error.yaml"))
+STUDY_FILE = str(config["study"])
 STUDY_OUT = f"{ROOT}/study/{Path(STUDY_FILE).stem}"
 
 

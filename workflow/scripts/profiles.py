@@ -4,5 +4,4 @@ from pathlib import Path
 from awjpipe.analysis.stages import profiles_stage
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-profiles_stage(Path(sm.input.run).parent, sm.params.analysis, Path(sm.output[0]).parent,
-               sm.wildcards.case)
+profiles_stage(Path(sm.input.run).parent, sm.params.analysis, *sm.output, sm.wildcards.case)

@@ -1,7 +1,5 @@
 """scale stage: a case's runs side by side, at simulation and experiment scale."""
-from pathlib import Path
-
 from awjpipe.analysis.stages import case_stage
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-case_stage(sm.wildcards.case, sm.input.profiles, Path(sm.output[0]).parent)
+case_stage(sm.wildcards.case, sm.input.profiles, *sm.output)

@@ -2,4 +2,4 @@
 from awjpipe.analysis.speed_vs_error import point_stage
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-point_stage(sm.input.rundir, sm.params.analysis, sm.output.point)
+point_stage(sm.input.rundir, sm.params.analysis, sm.output.point, sm.output.profiles)

@@ -5,7 +5,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from awjpipe.analysis.speed_vs_error import table_stage
-from awjpipe.workflow import study_plan
+from awjpipe.plan import study_plan
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 plan = study_plan(sm.input.study)

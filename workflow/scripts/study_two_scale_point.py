@@ -3,7 +3,7 @@ from pathlib import Path
 
 from awjpipe.config.compose import compose_config
 from awjpipe.twoscale.study import point_stage
-from awjpipe.workflow import study_fidelity
+from awjpipe.plan import study_fidelity
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 v = sm.params.variant

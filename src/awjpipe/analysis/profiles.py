@@ -24,8 +24,6 @@ import numpy as np
 
 from awjpipe.sph.neighbours import CellGrid, cluster_labels, neighbour_list
 
-COATING = 2
-
 
 @dataclass
 class Snapshot:
@@ -35,6 +33,7 @@ class Snapshot:
     density: np.ndarray
     time: float
     dim: int
+    coating: int           # index of the coating's material (particles.h5 names it)
 
 
 def link_graph(x, link):
@@ -47,7 +46,7 @@ def link_graph(x, link):
 
 def eroded_masks(snap, rho0, dx, density_tolerance=0.0):
     """Boolean masks over the coating particles: (paper, physical)."""
-    coat = snap.material == COATING
+    coat = snap.material == snap.coating
     x = snap.position[coat, : snap.dim]
     dmg = snap.damage[coat]
     paper = snap.density[coat] < rho0 * (1.0 - density_tolerance)
@@ -120,7 +119,7 @@ def extract(snap, rho0, dx, block_width, block_depth, threshold, density_toleran
     Returns {criterion: {"height": array, "depth": array, metrics...}}, x centres,
     and, in 3D, top views on the (x, y) columns (physical criterion): the depth map
     and the surface damage (largest D within 1.5 spacings of the column's top)."""
-    coat = snap.material == COATING
+    coat = snap.material == snap.coating
     pos = snap.position[coat]
     up = snap.dim - 1
     paper, physical = eroded_masks(snap, rho0, dx, density_tolerance)

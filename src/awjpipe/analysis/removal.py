@@ -56,7 +56,7 @@ def removal_masks(x, v, damage, density, rho0, dx):
     """{criterion: mask over the coating particles} for the volume criteria (all but
     the outflow's share of `detached`); x, v (N, dim), last axis up."""
     dim = x.shape[1]
-    snap = Snapshot(x, np.full(len(x), 2), damage, density, 0.0, dim)
+    snap = Snapshot(x, np.zeros(len(x), np.int64), damage, density, 0.0, dim, coating=0)
     _, detached = eroded_masks(snap, rho0, dx)
     return {"fractured": damage >= 1.0, "rubble": rubble_mask(x, damage, dx),
             "detached": detached & (v[:, -1] > 0.0)}

@@ -40,7 +40,6 @@ from awjpipe.analysis.stages import profiles_stage, read_snapshots
 from awjpipe.io.atomic import atomic_path, write_json
 from awjpipe.sph.neighbours import cluster_labels
 
-COATING = 2
 METRICS = {  # name: (units, long name)
     "max_depth": ("m", "maximum pit depth (physical criterion)"),
     "width": ("m", "pit width (physical criterion)"),
@@ -59,7 +58,7 @@ def damage_depth(snap, dx):
     top 1.5 dx. Fracture the stress waves open elsewhere (at the clamped bottom under a
     normal jet) is not the jet's damage front."""
     up = snap.dim - 1
-    broken = (snap.material == COATING) & (snap.damage >= 1.0)
+    broken = (snap.material == snap.coating) & (snap.damage >= 1.0)
     if not broken.any():
         return 0.0
     link = 1.5 * dx
@@ -70,17 +69,18 @@ def damage_depth(snap, dx):
     return float(max(0.0, -z[joined].min())) if joined.any() else 0.0
 
 
-def point_stage(run_dir, analysis_cfg, point_path):
-    """point.json of one variant's run directory (awjpipe-simulate --record-stop)."""
-    run_dir = Path(run_dir)
-    profiles_dir = Path(point_path).parent / "profiles" / run_dir.name
+def point_stage(run_dir, analysis_cfg, point_path, profiles_dir):
+    """point.json of one variant's run directory (awjpipe-simulate --record-stop), with
+    the run's profiles in profiles_dir."""
+    run_dir, profiles_dir = Path(run_dir), Path(profiles_dir)
     profiles_dir.mkdir(parents=True, exist_ok=True)   # empty for a stopped run
     if (run_dir / "stopped.json").is_file():
         message = json.loads((run_dir / "stopped.json").read_text())["message"]
         write_json(point_path, {"status": "stopped", "message": message})
         return
     run = json.loads((run_dir / "run.json").read_text())
-    last = profiles_stage(run_dir, analysis_cfg, out_dir=profiles_dir).isel(snapshot=-1)
+    last = profiles_stage(run_dir, analysis_cfg, profiles_dir / "profiles.nc",
+                          profiles_dir / "profiles.csv").isel(snapshot=-1)
     point = {"status": "ok", "wall_time_s": run["wall_time_s"], "steps": run["steps"],
              "particle_steps": run["particle_steps_per_s"] * run["wall_time_s"],
              "particles": run["particles"], "dim": run["dim"], "dx_m": run["dx_m"],

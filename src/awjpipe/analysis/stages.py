@@ -74,6 +74,9 @@ def read_snapshots(h5_path):
     snaps = []
     with h5py.File(path, "r") as f:
         dim = int(f.attrs.get("dim", 2))
+        if "coating_material" not in f.attrs:
+            raise InputError(f"{path}: no coating_material attribute (rerun the simulation)")
+        coating = [str(m) for m in f.attrs["materials"]].index(str(f.attrs["coating_material"]))
         names = sorted(k for k in f if k.startswith("snapshot_"))
         if not names:
             raise InputError(f"{path}: holds no snapshot_* group")
@@ -83,21 +86,23 @@ def read_snapshots(h5_path):
                 raise InputError(f"{path}: {name} lacks {', '.join(missing)}")
             g = f[name]
             snaps.append(Snapshot(g["position"][...], g["material"][...], g["damage"][...],
-                                  g["density"][...], float(g.attrs["time"]), dim))
+                                  g["density"][...], float(g.attrs["time"]), dim, coating))
     return snaps
 
 
 def _outflow_coating_mass(run, t):
     """Coating mass that had left through the outflow by time t (booked in run.json)."""
-    before = [row[3] for row in run["outflow_history"] if row[0] <= t * (1 + 1e-12)]
+    history = run["outflow_history"]
+    column = history["columns"].index(f"{run['coating_material']}_kg")
+    before = [row[column] for row in history["rows"] if row[0] <= t * (1 + 1e-12)]
     return before[-1] if before else 0.0
 
 
-def profiles_stage(run_dir, analysis_cfg, out_dir=None, case=None):
-    """profiles.nc and profiles.csv for one run directory, with the experiment times
-    of `case` (default: the case the run was made for); returns the dataset."""
+def profiles_stage(run_dir, analysis_cfg, nc_path, csv_path, case=None):
+    """The profiles (netCDF at nc_path, CSV at csv_path) of one run directory, with the
+    experiment times of `case` (default: the case the run was made for); returns the
+    dataset."""
     run_dir = Path(run_dir)
-    out_dir = Path(out_dir or run_dir)
     st = analysis_settings(analysis_cfg)
     run_json = run_dir / "run.json"
     if not run_json.is_file():
@@ -169,13 +174,14 @@ def profiles_stage(run_dir, analysis_cfg, out_dir=None, case=None):
                     nozzle_diameter_m=run["nozzle_diameter_m"],
                     simulated_duration_s=run["simulated_duration_s"],
                     analysis_config=json.dumps(dict(analysis_cfg), default=str))
-    _write(ds, table.assign(time_experiment=t_exp, criteria_disagree=disagree),
-           out_dir / "profiles.nc", out_dir / "profiles.csv")
+    _write(ds, table.assign(time_experiment=t_exp, criteria_disagree=disagree), nc_path,
+           csv_path)
     return ds
 
 
-def case_stage(case, profile_paths, out_dir):
-    """scaled.nc (the case's runs side by side, both scales) and summary.csv."""
+def case_stage(case, profile_paths, nc_path, csv_path):
+    """The case's runs side by side at both scales (netCDF, `scaled.nc` in the pipeline)
+    and their summary table (CSV)."""
     sets = []
     for path in profile_paths:
         if not Path(path).is_file():
@@ -195,7 +201,7 @@ def case_stage(case, profile_paths, out_dir):
                           **{f"{k}_{c}": last[f"{k}_{c}"].values for c in criteria_of(runs)
                              for k in METRICS},
                           "time_factor": last["time_factor"].values})
-    _write(runs, table, Path(out_dir) / "scaled.nc", Path(out_dir) / "summary.csv")
+    _write(runs, table, nc_path, csv_path)
     return runs
 
 
@@ -220,8 +226,8 @@ def erosion_rate(ds, window, criterion="physical"):
     return float(np.polyfit(t_all[sel], m_all[sel], 1)[0])
 
 
-def erosion_fit_stage(profile_paths, analysis_cfg, out_dir, criterion="physical"):
-    """erosion_fit.nc and erosion_fit.csv from the profiles of several runs, under one
+def erosion_fit_stage(profile_paths, analysis_cfg, nc_path, csv_path, criterion="physical"):
+    """The erosion fit (netCDF and CSV) from the profiles of several runs, under one
     criterion (`two_scale` for the two-scale model's profiles)."""
     st = analysis_settings(analysis_cfg)
     rows = []
@@ -275,7 +281,7 @@ def erosion_fit_stage(profile_paths, analysis_cfg, out_dir, criterion="physical"
                                                      runs["angle_deg"], runs["max_depth_m"])
         ds.attrs.update(depth_fit_coefficients=json.dumps(coeffs.tolist()), depth_fit_r_squared=r2d)
     ens = ens.assign(rate_model_kg_s=model.rate(angles, C), C_fitted=C, r_squared=r2)
-    _write(ds, ens, Path(out_dir) / "erosion_fit.nc", Path(out_dir) / "erosion_fit.csv")
+    _write(ds, ens, nc_path, csv_path)
     return ds
 
 

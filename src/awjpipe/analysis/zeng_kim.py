@@ -7,7 +7,7 @@
 R in kg/s with rho the TARGET density [kg/m^3], m_dot the abrasive mass flow [kg/s],
 v [m/s], sigma_f [Pa], a [m], gamma [J/m^2], E [Pa]; 38.12 v sqrt(rho_p/sigma_f) is
 dimensionless. beta is garbled in print ("14.33 - 6.25 sin 2.8v"); the readings
-(shared physics notes sec. 5) are selectable by name:
+(docs/physics.md sec. 5) are selectable by name:
   velocity: beta = 14.33 - 6.25 sin(2.8 v), v in m/s, radians (a constant, 20.14 at 300 m/s)
   angle:    beta = 14.33 - 6.25 sin(2.8 alpha), alpha in radians
   constant: beta = beta_value

@@ -4,7 +4,7 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 from awjpipe.config.store import register_schemas
-from awjpipe.materials.catalog import CONF_DIR
+from awjpipe.config import CONF_DIR
 
 
 def compose_config(overrides=()):

@@ -1,13 +1,10 @@
-"""Load named materials from the repository's `conf/material/*.yaml`."""
-
-from pathlib import Path
+"""Load named materials from `conf/material/*.yaml`."""
 
 from omegaconf import OmegaConf
 
+from awjpipe.config import CONF_DIR
 from awjpipe.config.checks import ConfigError
 from awjpipe.materials.library import Material, material_from_config
-
-CONF_DIR = Path(__file__).resolve().parents[3] / "conf"
 
 
 def available_materials():

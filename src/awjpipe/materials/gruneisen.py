@@ -7,7 +7,7 @@ mu = rho/rho0 - 1, E = internal energy per unit REFERENCE volume [J/m^3]:
   expanded (mu <= 0):
     p = rho0 C^2 mu + (g0 + a mu) E
 The paper's Eq. 12 prints S3 mu^3/(1 + mu); the squared (mu + 1) is the form that
-reproduces the Hugoniot (shared/reference/physics.md section 3).
+reproduces the Hugoniot (docs/physics.md sec. 3).
 """
 
 import math

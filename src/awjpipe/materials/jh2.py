@@ -1,6 +1,6 @@
 """Johnson-Holmquist JH-2 ceramic model (Johnson & Holmquist 1994), as LS-DYNA
 *MAT_JOHNSON_HOLMQUIST_CERAMICS (MAT_110) and OpenRadioss law 79 implement it
-(shared/reference/physics.md section 2). Paper Eqs. 3-11, Table 1.
+(docs/physics.md sec. 2). Paper Eqs. 3-11, Table 1.
 
 Normalised by PHEL and sigma_HEL = 1.5 (HEL - PHEL):
   intact     s_i* = A (P* + T*)^N (1 + C ln eps_rate*)      (0 for P* + T* <= 0)

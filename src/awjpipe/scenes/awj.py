@@ -22,6 +22,7 @@ import numpy as np
 from awjpipe.config.checks import ConfigError, choice, integer, number
 from awjpipe.io.atomic import write_json
 from awjpipe.io.progress import Progress
+from awjpipe.config.store import AWJSceneSchema, FidelitySchema, schema_keys
 from awjpipe.io.snapshots import SnapshotWriter
 from awjpipe.scenes.arrivals import GrainArrivals
 from awjpipe.scenes.common import layers, make_solver, materials, run_summary, scene_keys
@@ -30,12 +31,8 @@ from awjpipe.scenes.inlet import JetInlet
 from awjpipe.scenes.outflow import Outflow
 from awjpipe.sph.particles import Particles
 
-KEYS = {"angle", "concentration", "speed", "nozzle_diameter", "standoff", "prefill_gap",
-        "abrasive_size", "seed", "snapshots", "initial_damage", "pit_width", "pit_depth",
-        "pit_centre", "lead_abrasive"}
-FIDELITY_KEYS = {"name", "dim", "dx", "duration", "block_width", "block_depth", "wall_layers",
-                 "outflow_margin", "outflow_every", "reductions", "dx_3d", "duration_3d",
-                 "grain_spacings", "impact_grid", "process_dx", "process_dx_3d"}
+KEYS = schema_keys(AWJSceneSchema)
+FIDELITY_KEYS = schema_keys(FidelitySchema)
 MATERIALS = ["water", "abrasive", "zro2"]
 WATER, ABRASIVE, COATING = range(3)
 
@@ -53,26 +50,25 @@ def read_config(cfg):
         "speed": number(scene, "speed", "scene", low=0, high=2000, low_open=True),
         "nozzle_diameter": number(scene, "nozzle_diameter", "scene", low=0, low_open=True),
         "standoff": number(scene, "standoff", "scene", low=0, low_open=True),
-        "prefill_gap": number(scene, "prefill_gap", "scene", low=0, default=-1.0)
+        "prefill_gap": number(scene, "prefill_gap", "scene", low=0)
         if scene.get("prefill_gap") is not None else None,
         "seed": integer(scene, "seed", "scene", low=0, high=2**63 - 1),
-        "initial_damage": number(scene, "initial_damage", "scene", low=0, high=1, default=0.0),
-        "pit_width": number(scene, "pit_width", "scene", low=0, default=0.0),
-        "pit_depth": number(scene, "pit_depth", "scene", low=0, default=0.0),
-        "pit_centre": number(scene, "pit_centre", "scene", default=0.0),
-        "lead_abrasive": bool(scene.get("lead_abrasive", False)),
+        "initial_damage": number(scene, "initial_damage", "scene", low=0, high=1),
+        "pit_width": number(scene, "pit_width", "scene", low=0),
+        "pit_depth": number(scene, "pit_depth", "scene", low=0),
+        "pit_centre": number(scene, "pit_centre", "scene"),
+        "lead_abrasive": bool(scene["lead_abrasive"]),
         "dim": int(choice(fid, "dim", "fidelity", {2, 3})),
         "dx": number(fid, "dx", "fidelity", low=0, low_open=True),
         "duration": number(fid, "duration", "fidelity", low=0, low_open=True),
         "block_width": number(fid, "block_width", "fidelity", low=0, low_open=True),
         "block_depth": number(fid, "block_depth", "fidelity", low=0, low_open=True),
-        "wall_layers": layers(fid, "wall_layers", prefix="fidelity", default=3),
-        "outflow_margin": number(fid, "outflow_margin", "fidelity", low=1, default=5),
-        "outflow_every": integer(fid, "outflow_every", "fidelity", low=1, default=10),
+        "wall_layers": layers(fid, "wall_layers", prefix="fidelity"),
+        "outflow_margin": number(fid, "outflow_margin", "fidelity", low=1),
+        "outflow_every": integer(fid, "outflow_every", "fidelity", low=1),
     }
     s["abrasive_size"] = integer(scene, "abrasive_size", "scene", low=1,
-                                 high=max(int(round(s["nozzle_diameter"] / s["dx"])), 1),
-                                 default=1)
+                                 high=max(int(round(s["nozzle_diameter"] / s["dx"])), 1))
     for key in ("nozzle_diameter", "block_depth"):
         if s[key] / s["dx"] < 3:
             where = "scene" if key == "nozzle_diameter" else "fidelity"
@@ -84,7 +80,7 @@ def read_config(cfg):
     if s["block_width"] < s["nozzle_diameter"]:
         raise ConfigError(f"fidelity.block_width: allowed [{s['nozzle_diameter']:g}, inf) m "
                           f"(at least the nozzle), got {s['block_width']:g}")
-    fractions = list(scene.get("snapshots") or [])
+    fractions = list(scene["snapshots"] or [])
     if not fractions or any(not (0.0 < float(f) <= 1.0) for f in fractions):
         raise ConfigError(f"scene.snapshots: allowed non-empty list of fractions of the "
                           f"duration in (0, 1], got {fractions!r}")
@@ -157,7 +153,8 @@ def run(cfg, outdir):
     coating_mass0 = float(coating.mass[coating.mat == COATING].sum())
     coating_x0 = coating.x.copy()   # coating pids are 0..n-1, in this order
     writer = SnapshotWriter(outdir / "particles.h5", mats,
-                            attrs={"simulated_duration_s": s["duration"], "dim": dim})
+                            attrs={"simulated_duration_s": s["duration"], "dim": dim,
+                                   "coating_material": mats[COATING].name})
     progress = Progress(s["duration"], label=f"awj {s['angle']:g} deg")
     penetration = 0
 
@@ -226,9 +223,10 @@ class Diagnostics:
 
 def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_case):
     p = solver.particles
+    coating = solver.materials[COATING].name
     in_domain = {m.name: float(p.mass[p.mat == k].sum()) for k, m in enumerate(solver.materials)}
     booked_in = {"water": inlet.mass_in["water"], "abrasive": inlet.mass_in["abrasive"],
-                 "zro2": coating_mass0}
+                 coating: coating_mass0}
     total_in = sum(booked_in.values())
     balance = abs(total_in - sum(in_domain.values()) - sum(outflow.mass_out.values())) / total_in
     kinetic, internal = solver.kinetic_energy(), solver.internal_energy()
@@ -242,14 +240,16 @@ def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_
         "dim": s["dim"], "dx_m": s["dx"], "abrasive_diameter_m": s["abrasive_size"] * s["dx"],
         "mass_in_kg": booked_in, "mass_in_domain_kg": in_domain,
         "mass_out_kg": dict(outflow.mass_out), "mass_balance_rel_error": balance,
-        "eroded_coating_mass_kg": outflow.mass_out["zro2"],
+        "coating_material": coating,
+        "eroded_coating_mass_kg": outflow.mass_out[coating],
         "damage_weighted_coating_mass_kg": float(np.dot(p.mass[p.mat == COATING],
                                                         p.damage[p.mat == COATING])),
         "count_in": dict(inlet.count_in), "count_out": dict(outflow.count_out),
         "inlet_skipped_against_back_pressure": inlet.skipped,
         "lead_abrasive_id": inlet.lead_id,
         "removed_by_reason": {"outflow": sum(outflow.count_out.values())},
-        "outflow_history": outflow.history,
+        "outflow_history": {"columns": ["time_s"] + [f"{n}_kg" for n in outflow.names],
+                            "rows": outflow.history},
         "energy_J": {"kinetic": kinetic, "internal": internal, "inflow": inlet.energy_in,
                      "outflow": outflow.energy_out,
                      "viscous_dissipation": solver.viscous_dissipation,

@@ -147,7 +147,8 @@ def run(cfg, outdir):
     solver = make_solver(cfg, particles, mats, dx, outdir)
     next_pid = particles.n
     writer = SnapshotWriter(outdir / "particles.h5", mats,
-                            attrs={"simulated_duration_s": t_impact * s["impacts"], "dim": 2})
+                            attrs={"simulated_duration_s": t_impact * s["impacts"], "dim": 2,
+                                   "coating_material": mats[COATING].name})
     progress = Progress(t_impact * s["impacts"], label=f"impact {s['angle']:g} deg")
     rho0 = mats[COATING].density
     grain_area = math.pi * d**2 / 4.0

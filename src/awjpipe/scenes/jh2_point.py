@@ -6,7 +6,7 @@ Closed forms checked:
 - uniaxial strain (compression and tension): the elastic path has sigma_eq = 2 G eps
   and P = K1 mu with mu = exp(-+eps) - 1 (the driver's true strain), so yield starts
   where 2 G eps = sigma_HEL A (P* + T*)^N; that onset is solved by bisection. With the
-  paper's set it comes before PHEL (HEL, PHEL, K1 and G disagree: physics notes sec. 2);
+  paper's set it comes before PHEL (HEL, PHEL, K1 and G disagree: docs/physics.md sec. 2);
 - uniaxial compression, fully damaged: sigma_eq on the fractured surface B (P*)^M sigma_HEL;
 - hydrostatic compression: P = K1 mu (K2 = K3 = 0), no deviatoric stress, no damage;
 - hydrostatic tension: the pressure stops at the tension limit -T;

@@ -1,5 +1,5 @@
 """Water hammer: a 2D water column at speed V strikes a rigid wall or an elastic
-ZrO2 block. Closed forms (shared physics notes sec. 3-4):
+ZrO2 block. Closed forms (docs/physics.md sec. 3-4):
 - rigid wall: p = rho0 Us up with up = V on the water Hugoniot
   Us = C + S1 up + S2 up^2/Us + S3 up^3/Us^2;
 - elastic block: the interface speed u solves p_w(V - u) = Z u with Z = rho c_L.

@@ -12,10 +12,8 @@ loops never divide by r. Lengths in m, W in 1/m^dim.
 import math
 
 from awjpipe.jit import njit
+from awjpipe.sph.choices import CUBIC_SPLINE, KERNELS
 
-CUBIC_SPLINE = 0
-WENDLAND_C2 = 1
-KERNELS = {"cubic_spline": CUBIC_SPLINE, "wendland_c2": WENDLAND_C2}
 SUPPORT = 2.0  # support radius in units of h, both kernels
 
 

@@ -115,19 +115,6 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int):
         width = int(math.ceil(overflow * 1.25))
 
 
-def brute_force_pairs(x: np.ndarray, radius: float) -> set[tuple[int, int]]:
-    """All ordered pairs (i, j), i != j, closer than radius: the O(N^2) reference."""
-    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
-    i, j = np.nonzero(d2 < radius * radius)
-    return {(a, b) for a, b in zip(i.tolist(), j.tolist()) if a != b}
-
-
-@njit
-def min_pair_distance(x, nbr, nnb):
-    """Smallest distance between any listed pair [m]."""
-    return closest_pair(x, nbr, nnb)[2]
-
-
 @pjit
 def closest_pair(x, nbr, nnb):
     """(i, j, distance [m]) of the closest listed pair; (-1, -1, inf) when none."""

@@ -3,8 +3,7 @@
 from dataclasses import dataclass
 
 from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
-from awjpipe.sph.equations import INTERFACE_VISCOSITY
-from awjpipe.sph.kernels import KERNELS
+from awjpipe.sph.choices import INTERFACE_VISCOSITY, KERNELS
 
 
 @dataclass

@@ -21,65 +21,22 @@ import numba
 import numpy as np
 
 from awjpipe.config.checks import ConfigError
-from awjpipe.jit import njit
+from awjpipe.jit import pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.materials.constitutive import update_state
-from awjpipe.jit import pjit, prange
-from awjpipe.sph.equations import (INTERFACE_NORMAL, INTERFACE_VISCOSITY, artificial_stress,
-                                   deviatoric_rates, pair_rates, solid_gradients)
+from awjpipe.sph.artificial_stress import artificial_stress
+from awjpipe.sph.choices import INTERFACE_NORMAL, INTERFACE_VISCOSITY
+from awjpipe.sph.equations import deviatoric_rates, pair_rates
+from awjpipe.sph.fields import Gradients, Neighbours, PairState, Rates, pair_options
+from awjpipe.sph.gradient_correction import solid_gradients
+from awjpipe.sph.guards import FIELDS_CHECKED, first_nonfinite
 from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
 from awjpipe.sph.neighbours import CellGrid, closest_pair, neighbour_list
+from awjpipe.sph.time_step import time_step
 
 
 class SimulationError(RuntimeError):
     """The run cannot continue (time step at its floor, NaN or Inf)."""
-
-
-_FIELDS_CHECKED = ("position", "velocity", "density", "internal energy", "pressure",
-                   "deviatoric stress")
-
-
-@njit
-def _first_nonfinite(x, v, rho, e, p, s):
-    n, dim = x.shape
-    for i in range(n):
-        for d in range(dim):
-            if not math.isfinite(x[i, d]):
-                return i, 0
-            if not math.isfinite(v[i, d]):
-                return i, 1
-        if not math.isfinite(rho[i]) or rho[i] <= 0.0:
-            return i, 2
-        if not math.isfinite(e[i]):
-            return i, 3
-        if not math.isfinite(p[i]):
-            return i, 4
-        for a in range(3):
-            for b in range(3):
-                if not math.isfinite(s[i, a, b]):
-                    return i, 5
-    return -1, -1
-
-
-@njit
-def _time_step(v, acc, c, kinematic, h, cfl, cfl_acc):
-    """(dt, particle index, criterion: 0 CFL, 1 acceleration)."""
-    n, dim = v.shape
-    best, who, crit = math.inf, -1, 0
-    for i in range(n):
-        vv = 0.0
-        aa = 0.0
-        for d in range(dim):
-            vv += v[i, d] ** 2
-            aa += acc[i, d] ** 2
-        dt = cfl * h / (c[i] + math.sqrt(vv))
-        if dt < best:
-            best, who, crit = dt, i, 0
-        if not kinematic[i] and aa > 0.0:
-            dt = cfl_acc * math.sqrt(h / math.sqrt(aa))
-            if dt < best:
-                best, who, crit = dt, i, 1
-    return best, who, crit
 
 
 @pjit
@@ -191,23 +148,28 @@ class Solver:
         pt = self.particles
         artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
                           self._work, self._vecs)
-        num = self.num
-        correct = num.gradient_correction
-        interface = INTERFACE_VISCOSITY[num.interface_viscosity]
+        state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat)
+        nb = Neighbours(self.nbr, self.nnb)
+        grad = Gradients(self.minv, self.m_own, self.L, self.own_gradient, self.colour,
+                         self.fill)
+        opt = self.pair_options()
         # a pre-pass only where an option needs every particle's gradient or normal first
-        with_colour = interface == INTERFACE_NORMAL
-        given = correct or num.hourglass > 0.0 or with_colour
-        if given:
-            solid_gradients(pt.x, pt.v, pt.mass, pt.rho, pt.mat, self.nbr, self.nnb, self.table,
-                            self.kid, self.h, correct, with_colour, self.minv, self.m_own, self.L,
-                            self.own_gradient, self.colour, self.fill)
-        pair_rates(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat, self.nbr,
-                   self.nnb, self.table, self.kid, self.h, num.av_alpha, num.av_beta,
-                   interface, self.w_dx, num.artificial_stress_exponent, correct,
-                   num.hourglass, given, self.minv, self.L, self.own_gradient, self.colour,
-                   self.fill, self.drho, self.acc, self.de, self.de_visc, self.de_art)
+        if opt.gradients_given:
+            solid_gradients(state, nb, self.table, opt, grad)
+        pair_rates(state, nb, self.table, opt, grad,
+                   Rates(self.drho, self.acc, self.de, self.de_visc, self.de_art))
         deviatoric_rates(self.table, pt.mat, pt.s, self.L, self.ds, pt.eps_rate)
         self.acc[pt.kinematic] = 0.0
+
+    def pair_options(self):
+        """The passes' scalar options (fields.pair_options) from the numerics."""
+        num = self.num
+        interface = INTERFACE_VISCOSITY[num.interface_viscosity]
+        with_colour = interface == INTERFACE_NORMAL
+        given = num.gradient_correction or num.hourglass > 0.0 or with_colour
+        return pair_options(self.kid, self.h, num.av_alpha, num.av_beta, interface, self.w_dx,
+                            num.artificial_stress_exponent, num.gradient_correction,
+                            num.hourglass, given, with_colour)
 
     def _advance(self, start, dt, commit):
         """Set the state to start + dt * rates; positions drift with the current v."""
@@ -224,7 +186,7 @@ class Solver:
         pt = self.particles
         start = pt.copy()
         self.rates()
-        dt, who, crit = _time_step(pt.v, self.acc, pt.c, pt.kinematic, self.h,
+        dt, who, crit = time_step(pt.v, self.acc, pt.c, pt.kinematic, self.h,
                                    self.num.cfl, self.num.cfl_acceleration)
         if not dt >= self.num.dt_floor:
             self._fail(start, self._floor_message(dt, who, crit))
@@ -239,9 +201,9 @@ class Solver:
         self._advance(start, dt, commit=True)
         self.viscous_dissipation += dt * float(np.dot(pt.mass, self.de_visc))
         self.artificial_stress_work += dt * float(np.dot(pt.mass, self.de_art))
-        bad, field = _first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p, pt.s)
+        bad, field = first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p, pt.s)
         if bad >= 0:
-            self._fail(start, f"{_FIELDS_CHECKED[field]} is not finite", pt.pid[bad],
+            self._fail(start, f"{FIELDS_CHECKED[field]} is not finite", pt.pid[bad],
                        pt.mat[bad])
         self._check_pairs(start, self.t + dt)
         self.t += dt

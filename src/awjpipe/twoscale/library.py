@@ -51,7 +51,7 @@ def steady_state(flushed_total):
 
 
 def table_stage(points, run_paths, settings, out_path):
-    """impact_table.nc from the plan's points (awjpipe.workflow.impact_plan) and their
+    """impact_table.nc from the plan's points (awjpipe.plan.impact_plan) and their
     run.json paths, in the same order."""
     criterion = choice(settings, "criterion", "impact", set(CRITERIA))
     law_kind = choice(settings, "law", "impact", set(LAWS))

@@ -44,8 +44,8 @@ def surface_grid(x, final_height, sigma, dx):
 
 
 def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, analysis_cfg, case,
-                 out_dir):
-    """profiles.nc and profiles.csv of the two-scale pit (see the module docstring)."""
+                 nc_path, csv_path):
+    """The two-scale pit's profiles, netCDF and CSV (see the module docstring)."""
     st = process_settings(process_cfg)
     an = analysis_settings(analysis_cfg)
     times_min = an["experiment_time_min"].get(case)
@@ -134,9 +134,8 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
         wall_time_3d_s=wall_3d if surface is not None else 0.0,
         steps_3d=diag3["steps"] if surface is not None else 0,
         analysis_config=json.dumps(dict(analysis_cfg), default=str))
-    out_dir = Path(out_dir)
-    with atomic_path(out_dir / "profiles.nc") as tmp:
+    with atomic_path(nc_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
-    with atomic_path(out_dir / "profiles.csv") as tmp:
+    with atomic_path(csv_path) as tmp:
         table_df.assign(time_experiment=times).to_csv(tmp, index=False)
     return ds

@@ -36,8 +36,9 @@ def point_stage(table, footprints, cfg, point_path):
                           out / "calibration.json")
     rows = []
     for fp in footprints:
+        run = out / "runs" / Path(fp).stem
         ds = evolve_stage(fp, table, out / "calibration.json", cfg["process"], cfg["fidelity"],
-                          cfg["analysis"], "B", out / "runs" / Path(fp).stem)
+                          cfg["analysis"], "B", run / "profiles.nc", run / "profiles.csv")
         last = ds.isel(snapshot=-1)
         rows.append({"angle_deg": ds.attrs["angle_deg"],
                      **{k: float(last[f"{k}_two_scale"]) for k in METRICS[:3]},

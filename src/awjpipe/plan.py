@@ -15,7 +15,7 @@ from omegaconf import OmegaConf
 
 from awjpipe.config.checks import ConfigError, known_keys
 from awjpipe.config.store import register_schemas
-from awjpipe.materials.catalog import CONF_DIR
+from awjpipe.config import CONF_DIR
 
 CASES = ("A", "B", "C", "pit3d")
 DESCRIPTIVE = ("name", "reductions", "dx_3d", "duration_3d")

@@ -1,0 +1,11 @@
+"""The names a user picks for the SPH numerics and the integer ids the jitted passes
+branch on. Free of numba, so that validating a config (and building the Snakemake DAG)
+does not compile or import it."""
+
+CUBIC_SPLINE, WENDLAND_C2 = 0, 1
+KERNELS = {"cubic_spline": CUBIC_SPLINE, "wendland_c2": WENDLAND_C2}
+
+# sph.interface_viscosity: the artificial viscosity of a fluid-solid pair
+INTERFACE_PAIR, INTERFACE_NORMAL, INTERFACE_NONE = 0, 1, 2
+INTERFACE_VISCOSITY = {"pair": INTERFACE_PAIR, "normal": INTERFACE_NORMAL,
+                       "none": INTERFACE_NONE}

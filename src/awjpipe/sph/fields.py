@@ -1,0 +1,25 @@
+"""The arrays and options the SPH passes share, grouped as named tuples: numba takes
+each group as one argument, so a pass's signature names what it reads and writes."""
+
+from collections import namedtuple
+
+# particle state the passes read; R is the artificial stress (artificial_stress.py)
+PairState = namedtuple("PairState", ["x", "v", "mass", "rho", "p", "c", "s", "R", "mat"])
+Neighbours = namedtuple("Neighbours", ["nbr", "nnb"])
+# what the pre-pass (gradient_correction.solid_gradients) leaves for the pair pass
+Gradients = namedtuple("Gradients", ["minv", "m_own", "L", "own_gradient", "colour", "fill"])
+# the pair pass's outputs: density rate, acceleration, energy rate and its viscous and
+# artificial-stress shares
+Rates = namedtuple("Rates", ["drho", "acc", "de", "de_visc", "de_art"])
+_Options = namedtuple("PairOptions", ["kid", "h", "av_alpha", "av_beta", "av_interface", "w_dx",
+                                      "as_exp", "correct", "hourglass", "gradients_given",
+                                      "with_colour"])
+
+
+def pair_options(kid, h, av_alpha, av_beta, av_interface, w_dx, as_exp, correct, hourglass,
+                 gradients_given, with_colour):
+    """The scalar options of the passes, each cast to its one type so that numba compiles
+    the passes once."""
+    return _Options(int(kid), float(h), float(av_alpha), float(av_beta), int(av_interface),
+                    float(w_dx), int(as_exp), bool(correct), float(hourglass),
+                    bool(gradients_given), bool(with_colour))

@@ -1,0 +1,51 @@
+"""A refactoring of the SPH core must leave short AWJ runs bitwise identical.
+
+The digests in `awj_bitwise.json` are SHA-256 sums of every field of each run's last
+snapshot, written by `python tests/verification/test_bitwise.py --write` at commit
+48b4dac, before `sph/equations.py` was split into one module per term. A change of
+physics or numerics changes them on purpose: rewrite them in that commit and say so.
+They hold for one machine type (numba compiles for the host CPU and links its libm).
+"""
+
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import h5py
+import pytest
+
+from awjpipe.cli import run_scene
+from awjpipe.config.compose import compose_config
+
+REFERENCE = Path(__file__).with_name("awj_bitwise.json")
+# every term of the pair loop: the AWJ default (corrected, frictionless; 10 % elastic
+# grains, so grains strike and damage the coating), the plain numerics, and 3D
+RUNS = {
+    "2d_corrected_frictionless": ["hard=abrasive_10", "fidelity=test"],
+    "2d_default": ["case=B", "fidelity=test", "scene.angle=60", "sph=default"],
+    "3d_corrected_frictionless": ["case=pit3d", "fidelity=test", "fidelity.duration_3d=5.0e-8"],
+}
+
+
+def digests(overrides, out):
+    run_scene(compose_config(overrides), out)
+    with h5py.File(Path(out) / "particles.h5") as f:
+        last = f[sorted(k for k in f if k.startswith("snapshot_"))[-1]]
+        return {name: hashlib.sha256(last[name][()].tobytes()).hexdigest()
+                for name in sorted(last)}
+
+
+@pytest.mark.parametrize("name", sorted(RUNS))
+def test_short_awj_run_is_bitwise_unchanged(name, tmp_path):
+    reference = json.loads(REFERENCE.read_text())[name]
+    assert digests(RUNS[name], tmp_path) == reference
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
+    from tempfile import TemporaryDirectory
+    table = {}
+    for key, overrides in RUNS.items():
+        with TemporaryDirectory() as tmp:
+            table[key] = digests(overrides, tmp)
+    REFERENCE.write_text(json.dumps(table, indent=1, sort_keys=True) + "\n")

@@ -1,0 +1,7 @@
+# Defaults of `snakemake all`; override any with --config KEY=VALUE.
+# Checked against workflow/schemas/config.schema.yaml.
+fidelity: standard        # conf/fidelity/<name>.yaml: test, draft, standard, fine, paper
+seeds: "1"                # comma-separated seeds of every case point (ensembles: 1,2,3)
+verification: water_hammer,elastic_bar,oscillating_plate,rings,jh2_point,slip,spall
+out: results              # where outputs go
+study: conf/study/speed_vs_error.yaml   # the ladders of `snakemake speed_vs_error`

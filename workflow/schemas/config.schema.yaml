@@ -1,0 +1,25 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: the Snakemake config of awjpipe (workflow/config.yaml, --config)
+type: object
+additionalProperties: false
+properties:
+  fidelity:
+    type: string
+    enum: [test, draft, standard, fine, paper]
+    description: a file in conf/fidelity/
+  seeds:
+    type: [string, integer]
+    pattern: "^[0-9]+(,[0-9]+)*$"
+    minimum: 0
+    description: comma-separated non-negative seeds
+  verification:
+    type: string
+    pattern: "^(water_hammer|elastic_bar|oscillating_plate|rings|jh2_point|slip|spall)(,(water_hammer|elastic_bar|oscillating_plate|rings|jh2_point|slip|spall))*$"
+    description: comma-separated verification scenes
+  out:
+    type: string
+    minLength: 1
+  study:
+    type: string
+    pattern: "\\.yaml$"
+required: [fidelity, seeds, verification, out, study]
