@@ -71,7 +71,7 @@ def main():
     nb = Neighbours(s.nbr, s.nnb)
     grad = Gradients(s.minv, s.m_own, s.L, s.own_gradient, s.colour, s.fill)
     out = Rates(s.drho, s.acc, s.de, s.de_visc, s.de_art)
-    opt = s.pair_options()
+    opt = s.options
     given = opt.gradients_given
     passes = {
         "solid_gradients": lambda: solid_gradients(state, nb, s.table, opt, grad),

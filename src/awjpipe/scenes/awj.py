@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 
 from awjpipe.config.checks import ConfigError, choice, integer, number
+from awjpipe.config.store import AWJSceneSchema, FidelitySchema, schema_keys
 from awjpipe.io.atomic import write_json
 from awjpipe.io.progress import Progress
-from awjpipe.config.store import AWJSceneSchema, FidelitySchema, schema_keys
 from awjpipe.io.snapshots import SnapshotWriter
 from awjpipe.scenes.arrivals import GrainArrivals
 from awjpipe.scenes.common import layers, make_solver, materials, run_summary, scene_keys

@@ -77,6 +77,15 @@ class Solver:
         self.dim = particles.dim
         self.w_dx = kernel_w(self.kid, self.dx, self.h, self.dim)
         self.radius = SUPPORT * self.h * (1.0 + numerics.neighbour_skin)
+        interface = INTERFACE_VISCOSITY[numerics.interface_viscosity]
+        with_colour = interface == INTERFACE_NORMAL
+        # the passes' scalar options; a pre-pass where an option needs every particle's
+        # gradient or normal first
+        self.options = pair_options(
+            self.kid, self.h, numerics.av_alpha, numerics.av_beta, interface, self.w_dx,
+            numerics.artificial_stress_exponent, numerics.gradient_correction,
+            numerics.hourglass,
+            numerics.gradient_correction or numerics.hourglass > 0.0 or with_colour, with_colour)
         self.on_failure = on_failure
         self.t = 0.0
         self.steps = 0
@@ -152,24 +161,13 @@ class Solver:
         nb = Neighbours(self.nbr, self.nnb)
         grad = Gradients(self.minv, self.m_own, self.L, self.own_gradient, self.colour,
                          self.fill)
-        opt = self.pair_options()
-        # a pre-pass only where an option needs every particle's gradient or normal first
+        opt = self.options
         if opt.gradients_given:
             solid_gradients(state, nb, self.table, opt, grad)
         pair_rates(state, nb, self.table, opt, grad,
                    Rates(self.drho, self.acc, self.de, self.de_visc, self.de_art))
         deviatoric_rates(self.table, pt.mat, pt.s, self.L, self.ds, pt.eps_rate)
         self.acc[pt.kinematic] = 0.0
-
-    def pair_options(self):
-        """The passes' scalar options (fields.pair_options) from the numerics."""
-        num = self.num
-        interface = INTERFACE_VISCOSITY[num.interface_viscosity]
-        with_colour = interface == INTERFACE_NORMAL
-        given = num.gradient_correction or num.hourglass > 0.0 or with_colour
-        return pair_options(self.kid, self.h, num.av_alpha, num.av_beta, interface, self.w_dx,
-                            num.artificial_stress_exponent, num.gradient_correction,
-                            num.hourglass, given, with_colour)
 
     def _advance(self, start, dt, commit):
         """Set the state to start + dt * rates; positions drift with the current v."""
