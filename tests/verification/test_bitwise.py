@@ -4,7 +4,9 @@ The digests in `awj_bitwise.json` are SHA-256 sums of every field of each run's 
 snapshot, written by `python tests/verification/test_bitwise.py --write` at commit
 48b4dac, before `sph/equations.py` was split into one module per term. A change of
 physics or numerics changes them on purpose: rewrite them in that commit and say so.
-They hold for one machine type (numba compiles for the host CPU and links its libm).
+They hold for one machine type: numba compiles for the host CPU, and the libm variant
+can depend on it, so the file records the CPU (as LLVM names it) and numba's version, and
+on another the test is skipped with both named.
 """
 
 import hashlib
@@ -13,6 +15,8 @@ import sys
 from pathlib import Path
 
 import h5py
+import llvmlite.binding
+import numba
 import pytest
 
 from awjpipe.cli import run_scene
@@ -28,6 +32,10 @@ RUNS = {
 }
 
 
+def machine():
+    return {"cpu": llvmlite.binding.get_host_cpu_name(), "numba": numba.__version__}
+
+
 def digests(overrides, out):
     run_scene(compose_config(overrides), out)
     with h5py.File(Path(out) / "particles.h5") as f:
@@ -38,8 +46,11 @@ def digests(overrides, out):
 
 @pytest.mark.parametrize("name", sorted(RUNS))
 def test_short_awj_run_is_bitwise_unchanged(name, tmp_path):
-    reference = json.loads(REFERENCE.read_text())[name]
-    assert digests(RUNS[name], tmp_path) == reference
+    reference = json.loads(REFERENCE.read_text())
+    if reference["machine"] != machine():
+        pytest.skip(f"digests written on {reference['machine']}, this is {machine()}: rewrite "
+                    f"them here at a commit known to be right (--write)")
+    assert digests(RUNS[name], tmp_path) == reference["runs"][name]
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
@@ -48,4 +59,5 @@ if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     for key, overrides in RUNS.items():
         with TemporaryDirectory() as tmp:
             table[key] = digests(overrides, tmp)
-    REFERENCE.write_text(json.dumps(table, indent=1, sort_keys=True) + "\n")
+    REFERENCE.write_text(json.dumps({"machine": machine(), "runs": table}, indent=1,
+                                    sort_keys=True) + "\n")
