@@ -11,14 +11,8 @@ import json
 
 import numpy as np
 import pandas as pd
-import xarray as xr
-
 from awjpipe.io.atomic import atomic_path
-
-
-def _open(path):
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
+from awjpipe.io.datasets import read_dataset
 
 
 def _by(ds, coord, var):
@@ -40,7 +34,7 @@ MODELS = {  # claims column: (files' model, criterion)
 
 def evaluate(case_a, case_b, case_c, fit, criterion="physical"):
     """The claims' verdicts under one criterion (a model's profiles and its fit)."""
-    a, b, c, f = (_open(p) for p in (case_a, case_b, case_c, fit))
+    a, b, c, f = (read_dataset(p) for p in (case_a, case_b, case_c, fit))
     threshold = float(b.attrs.get("depth_threshold_m", 10e-6))
     rows = []
     angles, depth = _by(b, "angle", f"max_depth_{criterion}")

@@ -28,6 +28,7 @@ from awjpipe.analysis.profiles import Snapshot, extract
 from awjpipe.analysis.zeng_kim import fit_efficiency, model_from_config
 from awjpipe.config.checks import ConfigError, number
 from awjpipe.io.atomic import atomic_path
+from awjpipe.io.datasets import InputError  # noqa: F401 (the stages' error, imported from here)
 
 SNAPSHOT_FIELDS = ("position", "material", "damage", "density")
 CRITERIA = ("paper", "physical")
@@ -40,10 +41,6 @@ METRICS = {  # name: (units, long name)
     "right_left_ratio": ("1", "eroded cross-section right / left"),
     "eroded_mass": ("kg/m in 2D, kg in 3D", "eroded coating mass, outflow included"),
 }
-
-
-class InputError(ValueError):
-    """An input file lacks what a stage needs."""
 
 
 def analysis_settings(cfg):

@@ -10,7 +10,8 @@ import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
-from awjpipe.plots.figures import UM, open_dataset, save
+from awjpipe.io.datasets import read_dataset
+from awjpipe.plots.figures import UM, save
 
 
 def verification_summary(metrics_paths, out):
@@ -124,7 +125,7 @@ def impact_library(table_nc, out):
     """The impact library: removal ratio against angle per speed (mean and spread over
     seeds) with the fitted law and the law used; the criteria at the reference speed;
     the sequence's removal per impact; the grain-size sensitivity."""
-    ds = open_dataset(table_nc)
+    ds = read_dataset(table_nc)
     crit = ds.attrs["criterion"]
     fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
     ax = axes[0]

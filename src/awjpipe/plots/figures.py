@@ -6,7 +6,8 @@ import json
 
 import matplotlib.pyplot as plt
 import numpy as np
-import xarray as xr
+
+from awjpipe.io.datasets import read_dataset
 
 UM = 1e6
 
@@ -15,11 +16,6 @@ def save(fig, out):
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
-
-
-def open_dataset(path):
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
 
 
 def _jet_arrow(ax, angle_deg):
@@ -78,7 +74,7 @@ def profiles_by(data, out, by, label, title):
     two-scale model at experiment time with the experiment's crossings marked, and SPH
     direct in a small panel; data = [two-scale scaled.nc, SPH scaled.nc]."""
     label = LABELS[label]
-    two, sph = open_dataset(data[0]), open_dataset(data[1])
+    two, sph = read_dataset(data[0]), read_dataset(data[1])
     fig, ax, small = _two_panels()
     for value in np.unique(two[by].values):
         sel = two.isel(run=np.nonzero(two[by].values == value)[0], snapshot=-1)
@@ -100,7 +96,7 @@ def profiles_by(data, out, by, label, title):
 def profiles_in_time(data, out):
     """Case C: the two-scale profile at each experiment time with its deepest point
     marked and the right/left ratio beside the paper's 1.5; SPH direct small."""
-    two, sph = open_dataset(data[0]).isel(run=0), open_dataset(data[1])
+    two, sph = read_dataset(data[0]).isel(run=0), read_dataset(data[1])
     fig, ax, small = _two_panels()
     for k in range(two.sizes["snapshot"]):
         snap = two.isel(snapshot=k)
@@ -128,7 +124,7 @@ def depth_vs_vz(data, out):
     fig, axes = plt.subplots(1, 2, figsize=(8.5, 3.5))
     for ax, path, name, scale in ((axes[0], data[0], "two-scale", "experiment"),
                                   (axes[1], data[1], "SPH direct (physical)", "simulation")):
-        ds = open_dataset(path)
+        ds = read_dataset(path)
         vz = float(ds.attrs.get("speed_m_s", 300.0)) * np.sin(np.radians(ds["angle"].values))
         ax.errorbar(vz, ds["depth_mean"] * UM, yerr=ds["depth_std"] * UM, fmt="o", label=name)
         if "depth_fit_coefficients" in ds.attrs:
@@ -150,7 +146,7 @@ def erosion_rate_vs_angle(data, out):
                                   "experiment time"),
                                  (axes[1], data[1], "SPH direct (2D rate x nozzle diameter)",
                                   "simulation time")):
-        ds = open_dataset(path)
+        ds = read_dataset(path)
         ax.errorbar(ds["angle"], ds["rate_mean"], yerr=ds["rate_std"], fmt="o", label=name)
         ax.plot(ds["angle_curve"], ds["rate_model_curve"], "-",
                 label=f"Zeng-Kim, C = {ds.attrs['C_fitted']:.3g} (paper 0.0065), "
@@ -165,7 +161,7 @@ def pit_top_view(data, out):
     """Figure 3: the 90 deg pit seen from above and in cross-section, from the two-scale
     model's 3D surface at experiment time, and SPH direct's 90 deg run in a small panel;
     data = [two-scale profiles.nc (case B, 90 deg), SPH profiles.nc (case B, 90 deg)]."""
-    two, sph = open_dataset(data[0]), open_dataset(data[1])
+    two, sph = read_dataset(data[0]), read_dataset(data[1])
     last, sph_last = two.isel(snapshot=-1), sph.isel(snapshot=-1)
     fig, axes = plt.subplots(1, 3, figsize=(14, 4), gridspec_kw={"width_ratios": [1.2, 1.6, 1]})
     x, y = two["x3"].values * UM, two["y"].values * UM

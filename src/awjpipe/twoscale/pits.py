@@ -25,8 +25,9 @@ from awjpipe.analysis.profiles import pit_metrics
 from awjpipe.analysis.stages import InputError, METRICS, analysis_settings
 from awjpipe.config.checks import ConfigError, number
 from awjpipe.io.atomic import atomic_path
+from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, evolve
-from awjpipe.twoscale.stages import MODEL, _load, process_model, process_settings, section_grid
+from awjpipe.twoscale.stages import MODEL, process_model, process_settings, section_grid
 
 
 FLUX_REACH = math.sqrt(2.0 * math.log(1e6))   # sigmas out to a millionth of the peak flux
@@ -57,7 +58,7 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
     if not cal_path.is_file():
         raise InputError(f"{cal_path}: missing")
     eta = float(json.loads(cal_path.read_text())["eta"])
-    fp = _load(footprint_path)
+    fp = read_dataset(footprint_path)
     model = process_model(fp, table, st)
     dx = number(fidelity, "process_dx", "fidelity", low=0, low_open=True)
     grid = section_grid(st, dx)

@@ -26,6 +26,7 @@ from awjpipe.analysis.claims import crossings
 from awjpipe.analysis.stages import InputError, analysis_settings
 from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
 from awjpipe.io.atomic import atomic_path, write_json
+from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
 from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, arrival_samples,
                                         effective_removal, footprint, nozzle_footprint)
@@ -70,13 +71,6 @@ def footprint_settings(cfg):
             "reading": choice(fp, "reading", "process.footprint", set(READINGS)),
             "min_arrivals": integer(fp, "min_arrivals", "process.footprint", low=2)}
 
-
-def _load(path, engine="h5netcdf"):
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    with xr.open_dataset(path, engine=engine) as ds:
-        return ds.load()
 
 
 def footprint_stage(run_dir, footprint_cfg, out_path):
@@ -168,7 +162,7 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
     """calibration.json: eta meeting the datum on the calibration case's section profiles."""
     st = process_settings(process_cfg)
     threshold = analysis_settings(analysis_cfg)["threshold"]
-    models = [process_model(_load(p), table, st) for p in footprint_paths]
+    models = [process_model(read_dataset(p), table, st) for p in footprint_paths]
     grid = section_grid(st, number(fidelity, "process_dx", "fidelity", low=0, low_open=True))
     t = st["datum_time"]
 

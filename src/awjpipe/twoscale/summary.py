@@ -19,24 +19,19 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import xarray as xr
 
 from awjpipe.analysis.stages import erosion_rate
 from awjpipe.io.atomic import atomic_path
+from awjpipe.io.datasets import read_dataset
 
 EXPERIMENT_CROSSING_SEPARATION = 900e-6   # m: (1600 - 700) um, paper sec. 3.1
-
-
-def _open(path):
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
 
 
 def summary_stage(calibration, table, two_b, sph_b, two_fit, sph_fit, two_profiles, window,
                   out_path):
     cal = json.loads(Path(calibration).read_text())
-    lib, two, sph = _open(table), _open(two_b), _open(sph_b)
-    zk_two, zk_sph = _open(two_fit), _open(sph_fit)
+    lib, two, sph = read_dataset(table), read_dataset(two_b), read_dataset(sph_b)
+    zk_two, zk_sph = read_dataset(two_fit), read_dataset(sph_fit)
     rows = [("eta", cal["eta"], "1", f"fitted to {cal['datum']} = {cal['datum_depth_m'] * 1e6:g} "
              f"um at {cal['datum_time_s']:g} s ({cal['datum_source']}); achieved "
              f"{cal['achieved_m'] * 1e6:.3f} um"),
@@ -50,7 +45,7 @@ def summary_stage(calibration, table, two_b, sph_b, two_fit, sph_fit, two_profil
              f"k = {lib.attrs['k']:.3g} +- {lib.attrs['k_std']:.2g}, R^2 = "
              f"{lib.attrs['r_squared']:.3f} (power law; criterion {lib.attrs['criterion']})")]
     for path in two_profiles:
-        p = _open(path)
+        p = read_dataset(path)
         a = p.attrs["angle_deg"]
         tag = f"case {p.attrs['case']}, {a:g} deg, {100 * p.attrs['concentration']:g} %"
         last = p.isel(snapshot=-1)
