@@ -176,7 +176,7 @@ def run(cfg, outdir):
                 writer.write(solver.particles, solver.t)
                 p = solver.particles
                 coat = (p.mat == COATING) & ~p.kinematic
-                out_volume = outflow.mass_out["zro2"] / rho0
+                out_volume = outflow.mass_out[mats[COATING].name] / rho0
                 volumes = removal_volumes(p.x[coat], p.v[coat], p.damage[coat], p.rho[coat],
                                           rho0, dx, out_volume)
                 record = {"impact": k + 1, "time_s": solver.t, "x_m": float(centre),
