@@ -1,12 +1,19 @@
-"""Shared fixtures: configs composed exactly as `awjpipe-run` composes them."""
+"""Shared fixtures: configs composed exactly as `awjpipe-run` composes them, and the
+test-fidelity DAG run once on this machine (the pipeline and cluster tests read it)."""
 
+import re
+import subprocess
+import sys
 import warnings
+from pathlib import Path
 
 import pytest
 
 from awjpipe.config.compose import compose_config
 from awjpipe.materials.catalog import load_material
 from awjpipe.materials.library import MaterialConsistencyWarning
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
@@ -21,3 +28,30 @@ def material():
             warnings.simplefilter("ignore", MaterialConsistencyWarning)
             return load_material(name, overrides)
     return load
+
+
+def snakemake(*args, timeout=600):
+    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=REPO,
+                          capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc.stdout + proc.stderr
+
+
+def planned_jobs(text):
+    """{rule: count} from the job-stats table of a dry run."""
+    jobs = {}
+    block = text.split("Job stats:")[-1]
+    for line in block.splitlines():
+        m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if m and m.group(1) != "total":
+            jobs[m.group(1)] = int(m.group(2))
+    return jobs
+
+
+@pytest.fixture(scope="session")
+def pipeline(tmp_path_factory):
+    """The whole DAG at the test fidelity (and the 3D run), local, on 2 cores."""
+    out = tmp_path_factory.mktemp("pipe") / "results"
+    cfg = ["--config", "fidelity=test", "verification=jh2_point", f"out={out}"]
+    snakemake("all", "sph_3d", "--cores", "2", *cfg)
+    return out, cfg

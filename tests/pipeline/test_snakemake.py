@@ -2,44 +2,16 @@
 what touching one case's config reruns."""
 
 import os
-import re
 import subprocess
 import sys
-from pathlib import Path
 
 import pandas as pd
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO, planned_jobs, snakemake
 FIGURES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration", "profiles_in_time",
            "erosion_rate_vs_angle", "verification_summary", "impact_library"]
 MODELS = ["sph_paper", "sph_physical", "two_scale"]
-
-
-def snakemake(*args, timeout=600):
-    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=REPO,
-                          capture_output=True, text=True, timeout=timeout)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return proc.stdout + proc.stderr
-
-
-def planned_jobs(text):
-    """{rule: count} from the job-stats table of a dry run."""
-    jobs = {}
-    block = text.split("Job stats:")[-1]
-    for line in block.splitlines():
-        m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
-        if m and m.group(1) != "total":
-            jobs[m.group(1)] = int(m.group(2))
-    return jobs
-
-
-@pytest.fixture(scope="module")
-def pipeline(tmp_path_factory):
-    out = tmp_path_factory.mktemp("pipe") / "results"
-    cfg = ["--config", "fidelity=test", "verification=jh2_point", f"out={out}"]
-    snakemake("all", "sph_3d", "--cores", "2", *cfg)
-    return out, cfg
 
 
 @pytest.mark.slow

@@ -4,6 +4,8 @@ import glob
 import json
 from pathlib import Path
 
+from awjpipe.cost import describe, estimate, threads_for
+from awjpipe.io.atomic import timing_path
 from awjpipe.plan import (awj_numerics_overrides, plan, study_fidelity, study_plan,
                           two_scale_study_plan)
 
@@ -34,6 +36,17 @@ FIGURE_NAMES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by
                 "profiles_in_time", "erosion_rate_vs_angle", "verification_summary",
                 "impact_library"]
 FIGURES = [f"{OUT}/figures/{name}.png" for name in FIGURE_NAMES]
+
+
+def run_resources(config_of):
+    """Memory, time limit and a printed estimate of an SPH run rule's jobs, from the run's
+    resolved config (`config_of(run)`) and awjpipe.cost: a cluster is asked for these
+    (workflow/profiles/slurm) and `snakemake -n` prints them per job."""
+    def cost(wildcards, threads):
+        return estimate(config_of(wildcards.run), threads)
+    return {"mem_mb": lambda w, threads: cost(w, threads)["mem_mb"],
+            "runtime": lambda w, threads: cost(w, threads)["runtime_min"],
+            "estimate": lambda w, threads: describe(cost(w, threads), threads)}
 
 
 def case_runs(case):

@@ -22,11 +22,12 @@ rule simulate:
         xdmf=f"{OUT}/runs/{{run}}/particles.xdmf",
     params:
         outdir=lambda w: f"{OUT}/runs/{w.run}",
-    # one thread each: two runs side by side on 2 cores took 0.55-0.6 of the time of the
-    # same two one after the other on two threads, bit for bit the same (draft, 2026-12-15)
-    threads: 1
+    # 2D: one thread each: two runs side by side on 2 cores took 0.55-0.6 of the time of
+    # the same two one after the other on two threads, bit for bit the same (draft,
+    # 2026-12-15); 3D runs take two (awjpipe.cost.threads_for)
+    threads: lambda w: threads_for(PLAN["runs"][w.run])
     resources:
-        mem_mb=4000,
+        **run_resources(lambda run: PLAN["runs"][run]),
     log:
         f"{OUT}/logs/simulate/{{run}}.log",
     conda:

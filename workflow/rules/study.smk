@@ -29,7 +29,7 @@ rule study_run:
         directory(f"{STUDY_OUT}/runs/{{run}}"),
     threads: 2
     resources:
-        mem_mb=4000,
+        **run_resources(lambda run: STUDY()["runs"][run]),
     log:
         f"{STUDY_OUT}/logs/run/{{run}}.log",
     conda:
@@ -146,6 +146,7 @@ rule study_two_scale_table:
         code=TWO_SCALE_CODE,
     output:
         f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.nc",
+        f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.timing.json",
     params:
         points=lambda w: TWO_SCALE_STUDY()["variants"][w.variant]["points"],
         settings=lambda w: TWO_SCALE_STUDY()["variants"][w.variant]["settings"],
@@ -160,6 +161,7 @@ rule study_two_scale_table:
 rule study_two_scale_point:
     input:
         table=f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.nc",
+        table_timing=f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.timing.json",
         footprints=two_scale_study_footprints,
         study=STUDY_FILE,
         code=TWO_SCALE_CODE,

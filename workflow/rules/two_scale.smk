@@ -37,7 +37,7 @@ rule impact_run:
         outdir=lambda w: f"{IMPACTS}/{w.run}",
     threads: 1   # small runs: two at a time use both cores better than one on two threads
     resources:
-        mem_mb=1000,
+        **run_resources(impact_config),
     log:
         f"{IMPACTS}/logs/run/{{run}}.log",
     conda:
@@ -52,6 +52,7 @@ rule impact_table:
         code=TWO_SCALE_CODE,
     output:
         f"{TWO}/impact_table.nc",
+        f"{TWO}/impact_table.timing.json",
     params:
         points=IMPACT["points"],
         settings=IMPACT["settings"],
@@ -109,6 +110,7 @@ rule evolve:
     output:
         f"{TWO}/cases/{{case}}/runs/{{run}}/profiles.nc",
         f"{TWO}/cases/{{case}}/runs/{{run}}/profiles.csv",
+        f"{TWO}/cases/{{case}}/runs/{{run}}/profiles.timing.json",
     params:
         process=PROCESS,
         fidelity=PROCESS_CELLS,
@@ -164,6 +166,7 @@ rule two_scale_summary:
         two_fit=f"{TWO}/analysis/erosion_fit.nc",
         sph_fit=f"{OUT}/analysis/physical/erosion_fit.nc",
         profiles=two_scale_profiles("B") + two_scale_profiles("A") + two_scale_profiles("C"),
+        timings=[timing_path(p) for case in "BAC" for p in two_scale_profiles(case)],
         code=TWO_SCALE_CODE,
     output:
         report(f"{TWO}/summary.csv", caption="../report/two_scale_summary.rst",

@@ -3,4 +3,4 @@ from awjpipe.twoscale.pits import evolve_stage
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 evolve_stage(sm.input.footprint, sm.input.table, sm.input.calibration, sm.params.process,
-             sm.params.fidelity, sm.params.analysis, sm.wildcards.case, *sm.output)
+             sm.params.fidelity, sm.params.analysis, sm.wildcards.case, *sm.output[:2])

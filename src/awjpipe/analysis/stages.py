@@ -163,7 +163,7 @@ def profiles_stage(run_dir, analysis_cfg, nc_path, csv_path, case=None):
     ds["criteria_disagree"] = ("snapshot", disagree.astype(np.int8),
                                {"units": "1", "long_name": "eroded masses of the two criteria "
                                 f"differ by more than {st['disagreement_limit']:.0%}"})
-    ds.attrs.update(code_version=__version__, run_dir=str(run_dir),
+    ds.attrs.update(code_version=__version__, run=Path(run_dir).name,
                     case=case, angle_deg=run["angle_deg"],
                     concentration=run["concentration"], seed=run["seed"], dim=run["dim"],
                     dx_m=dx, depth_threshold_m=st["threshold"],
@@ -218,7 +218,7 @@ def erosion_rate(ds, window, criterion="physical"):
     m_all = np.concatenate([[0.0], m])
     sel = (t_all >= window[0] * duration * (1 - 1e-9)) & (t_all <= window[1] * duration * (1 + 1e-9))
     if sel.sum() < 2:
-        raise InputError(f"{ds.attrs['run_dir']}: fewer than 2 snapshots in the rate window "
+        raise InputError(f"run {ds.attrs['run']}: fewer than 2 snapshots in the rate window "
                          f"{window} of the run")
     return float(np.polyfit(t_all[sel], m_all[sel], 1)[0])
 

@@ -24,3 +24,10 @@ def atomic_path(path):
 def write_json(path, obj):
     with atomic_path(path) as tmp:
         tmp.write_text(json.dumps(obj, indent=2, sort_keys=True, default=float) + "\n")
+
+
+def timing_path(data_path):
+    """Where a data file's wall times go (`profiles.nc` -> `profiles.timing.json`): kept
+    out of the data file itself, so two runs of the same inputs give identical bytes."""
+    path = Path(data_path)
+    return path.with_name(f"{path.stem}.timing.json")

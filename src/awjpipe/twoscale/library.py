@@ -25,7 +25,7 @@ from awjpipe import __version__
 from awjpipe.analysis.removal import CRITERIA
 from awjpipe.analysis.stages import InputError
 from awjpipe.config.checks import ConfigError, choice, integer
-from awjpipe.io.atomic import atomic_path
+from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.twoscale.impact_law import (LAWS, RemovalLaw, bootstrap, fit_power_law, power_law,
                                          r_squared, residual_structure)
 
@@ -142,12 +142,12 @@ def table_stage(points, run_paths, settings, out_path):
         monotone_in_angle=json.dumps(dict(zip(map(str, speeds), monotone))),
         monotone_in_angle_single_impact=json.dumps(dict(zip(map(str, speeds), monotone_single))),
         grain_diameter_m=grain["grain_diameter_m"], grain_spacings=grain["grain_spacings"],
-        dx_m=grain["dx_m"], library_wall_time_s=cost["wall_time_s"],
-        library_steps=cost["steps"], runs=len(runs),
+        dx_m=grain["dx_m"], library_steps=cost["steps"], runs=len(runs),
         note="2D plane-strain impacts; a 3D grain is taken to remove the same ratio of its "
              "volume (docs/two-scale.md)")
     with atomic_path(out_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
+    write_json(timing_path(out_path), {"library_wall_time_s": cost["wall_time_s"]})
     return ds
 
 

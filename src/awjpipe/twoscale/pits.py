@@ -24,7 +24,7 @@ from awjpipe import __version__
 from awjpipe.analysis.profiles import pit_metrics
 from awjpipe.analysis.stages import InputError, METRICS, analysis_settings
 from awjpipe.config.checks import ConfigError, number
-from awjpipe.io.atomic import atomic_path
+from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, evolve
 from awjpipe.twoscale.stages import MODEL, process_model, process_settings, section_grid
@@ -131,12 +131,12 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
         footprint=st["source"], steps=diag["steps"], dt_max_s=diag["dt_max_s"],
         max_slope=diag["max_slope"], overhang=int(diag["overhang"]),
         reaches_bond_coat=int(float(table_df["max_depth"].max()) > st["coating_thickness"]),
-        wall_time_section_s=wall_section,
-        wall_time_3d_s=wall_3d if surface is not None else 0.0,
         steps_3d=diag3["steps"] if surface is not None else 0,
         analysis_config=json.dumps(dict(analysis_cfg), default=str))
     with atomic_path(nc_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
     with atomic_path(csv_path) as tmp:
         table_df.assign(time_experiment=times).to_csv(tmp, index=False)
+    write_json(timing_path(nc_path), {"wall_time_section_s": wall_section,
+                                      "wall_time_3d_s": wall_3d if surface is not None else 0.0})
     return ds

@@ -102,7 +102,7 @@ def footprint_stage(run_dir, footprint_cfg, out_path):
     ds["sample_speed"] = ("sample", fp["speeds"], {"units": "m/s", "long_name":
                                                    "speeds the process scale averages over"})
     ds["sample_delta"] = ("sample", fp["deltas"], {"units": "deg"})
-    ds.attrs.update(code_version=__version__, run_dir=str(run_dir), source=fp["source"],
+    ds.attrs.update(code_version=__version__, run=Path(run_dir).name, source=fp["source"],
                     arrivals=sph["arrivals"], abrasive_in=run["count_in"]["abrasive"],
                     sigma_m=fp["sigma_m"], sigma_se_m=fp["sigma_se_m"], r0_m=fp["r0_m"],
                     sph_source=sph["source"], sph_sigma_m=sph["sigma_m"],

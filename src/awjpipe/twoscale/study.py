@@ -21,7 +21,7 @@ import pandas as pd
 import xarray as xr
 
 from awjpipe.analysis.speed_vs_error import pareto_front
-from awjpipe.io.atomic import atomic_path, write_json
+from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.twoscale.pits import evolve_stage
 from awjpipe.twoscale.stages import calibrate_stage
 
@@ -45,8 +45,8 @@ def point_stage(table, footprints, cfg, point_path):
                      "removed_volume": float(last["eroded_mass_two_scale"])
                      / ds.attrs["coating_density_kg_m3"]})
     with xr.open_dataset(table, engine="h5netcdf") as lib:
-        library_wall = float(lib.attrs["library_wall_time_s"])
         spacings = int(lib.attrs["grain_spacings"])
+    library_wall = json.loads(timing_path(table).read_text())["library_wall_time_s"]
     write_json(point_path, {"eta": cal["eta"], "library_wall_time_s": library_wall,
                             "evolution_wall_time_s": time.perf_counter() - t0,
                             "grain_spacings": spacings,

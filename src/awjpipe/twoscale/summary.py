@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from awjpipe.analysis.stages import erosion_rate
-from awjpipe.io.atomic import atomic_path
+from awjpipe.io.atomic import atomic_path, timing_path
 from awjpipe.io.datasets import read_dataset
 
 EXPERIMENT_CROSSING_SEPARATION = 900e-6   # m: (1600 - 700) um, paper sec. 3.1
@@ -66,8 +66,9 @@ def summary_stage(calibration, table, two_b, sph_b, two_fit, sph_fit, two_profil
                 float(last["max_depth_two_scale"]), 1e-300)
             rows.append((f"centreline_over_section[{tag}]", ratio, "1",
                          "3D surface's deepest point at y = 0 / the section's"))
-        rows.append((f"evolution_wall_time[{tag}]", p.attrs["wall_time_section_s"]
-                     + p.attrs["wall_time_3d_s"], "s",
+        wall = json.loads(timing_path(path).read_text())
+        rows.append((f"evolution_wall_time[{tag}]", wall["wall_time_section_s"]
+                     + wall["wall_time_3d_s"], "s",
                      f"section {p.attrs['steps']} steps, 3D {p.attrs['steps_3d']} steps; "
                      f"max slope {p.attrs['max_slope']:.2f}, overhang {p.attrs['overhang']}, "
                      f"bond coat reached {p.attrs['reaches_bond_coat']}"))
@@ -77,7 +78,7 @@ def summary_stage(calibration, table, two_b, sph_b, two_fit, sph_fit, two_profil
                                                     "eroded_area_right_two_scale"]]
                      .to_array().sum())
         s = sph.isel(run=int(np.nonzero(sph["angle"].values == angle)[0][0]))
-        rate = erosion_rate(s.assign_attrs(run_dir=""), window, "paper") / float(
+        rate = erosion_rate(s.assign_attrs(run=""), window, "paper") / float(
             two.attrs["coating_density_kg_m3"])
         # undefined (NaN) where SPH direct erodes nothing under the paper's criterion
         factor = t_exp * rate / area if rate > 0 and area > 0 else np.nan

@@ -1,0 +1,98 @@
+"""What an SPH run will cost before it runs: particles, steps, memory and wall time, from
+its resolved config and the throughput measured on the AWJ runs (docs/performance.md).
+
+- particles: the AWJ block with its walls, (W/dx + 2 n_w)^(dim-1) (D/dx + n_w), plus the
+  jet column that has left the nozzle by the end, A_nozzle/dx^(dim-1) x (standoff +
+  v T)/dx (an upper bound: the outflow removes water that has spread); the impact
+  patch, (12 g + 2 n_w)(5 g + n_w) for g spacings across the grain, plus the grain,
+  pi g^2 / 4, and its carrier, the band w (1/2 + w) g^2 behind it (w = carrier_width);
+- steps: the simulated time over the CFL step cfl h / (c + v), c the fastest material's
+  longitudinal sound speed at rest and v the jet's speed (sph/time_step.py);
+- wall time: particles x steps / the measured particle-steps per second of the
+  dimension; more threads divide it by the measured 1->2 thread speed-up at most
+  (nothing past two threads was measured);
+- memory: a base for Python, numba and the I/O plus bytes per particle measured by
+  benchmarks/scaling.py, doubled for headroom.
+
+Snakemake reads it (no numba is imported) to ask a cluster for each run's time and
+memory, and a dry run prints the estimate per job.
+"""
+
+import math
+import warnings
+
+from awjpipe.materials.library import material_from_config
+
+# particle-steps/s of one AWJ run on one thread, and the speed-up of a second thread,
+# from run.json's particle_steps_per_s (2026-12-15, docs/cluster.md: `NUMBA_NUM_THREADS=t
+# awjpipe-run case=B fidelity=draft`, 3231 particles: 4.19e5 / 3.17e5 on 1 / 2 threads;
+# `... case=pit3d fidelity=draft fidelity.duration_3d=1.0e-7`, 22840 particles:
+# 7.38e4 / 9.32e4)
+THROUGHPUT = {2: 4.19e5, 3: 7.38e4}
+TWO_THREAD_SPEEDUP = {2: 3.17e5 / 4.19e5, 3: 9.32e4 / 7.38e4}
+BYTES_PER_PARTICLE = {2: 813, 3: 1387}   # benchmarks/scaling.py at 1e6 particles
+BASE_MEMORY_MB = 600                     # one awjpipe-simulate process before its arrays
+MIN_RUNTIME_MIN = 10                     # a cluster's queue pays off above this anyway
+
+
+def _fastest_sound_speed(scene):
+    with warnings.catch_warnings():   # the run itself reports a material's inconsistencies
+        warnings.simplefilter("ignore")
+        return max(material_from_config(name, m).longitudinal_speed
+                   for name, m in scene["materials"].items())
+
+
+def _awj_size(cfg):
+    fid, scene = cfg["fidelity"], cfg["scene"]
+    dim, dx, walls = int(fid["dim"]), float(fid["dx"]), int(fid["wall_layers"])
+    block = ((fid["block_width"] / dx + 2 * walls) ** (dim - 1)
+             * (fid["block_depth"] / dx + walls))
+    radius = 0.5 * scene["nozzle_diameter"] / dx
+    cross = 2 * radius if dim == 2 else math.pi * radius ** 2
+    column = cross * (scene["standoff"] + scene["speed"] * fid["duration"]) / dx
+    return dim, dx, block + column, float(fid["duration"])
+
+
+def _impact_size(cfg):
+    fid, scene = cfg["fidelity"], cfg["scene"]
+    g, walls = int(fid["grain_spacings"]), int(fid["wall_layers"])
+    d = float(scene["grain_diameter"])
+    patch = (scene["patch_width"] * g + 2 * walls) * (scene["patch_depth"] * g + walls)
+    w = scene["carrier_width"]
+    grain_and_carrier = math.pi / 4 * g ** 2 + w * (0.5 + w) * g ** 2   # the band behind it
+    normal_speed = scene["speed"] * math.sin(math.radians(scene["angle"]))
+    duration = scene["duration"] * d / normal_speed * int(scene["impacts"])
+    return 2, d / g, patch + grain_and_carrier, duration
+
+
+SIZES = {"awj": _awj_size, "impact": _impact_size}
+
+
+def estimate(cfg, threads=1):
+    """{particles, steps, wall_h, mem_mb, runtime_min} of a run's resolved config on
+    `threads` threads; None for a scene without a size model."""
+    size = SIZES.get(cfg["scene"]["name"])
+    if size is None:
+        return None
+    dim, dx, particles, duration = size(cfg)
+    sph = cfg["sph"]
+    dt = sph["cfl"] * sph["hdx"] * dx / (_fastest_sound_speed(cfg["scene"]) + cfg["scene"]["speed"])
+    steps = duration / dt
+    speedup = 1.0 if threads < 2 else TWO_THREAD_SPEEDUP[dim]
+    wall_s = particles * steps / (THROUGHPUT[dim] * speedup)
+    mem_mb = BASE_MEMORY_MB + 2 * particles * BYTES_PER_PARTICLE[dim] / 1e6
+    return {"particles": int(particles), "steps": int(math.ceil(steps)), "wall_h": wall_s / 3600,
+            "mem_mb": int(math.ceil(mem_mb)),
+            "runtime_min": int(max(MIN_RUNTIME_MIN, math.ceil(2 * wall_s / 60)))}
+
+
+def threads_for(cfg):
+    """Threads a run asks a cluster for: 3D runs 2 (the second thread pays more there),
+    2D runs 1 (two 2D runs side by side beat one on two threads)."""
+    return 2 if int(cfg["fidelity"]["dim"]) == 3 else 1
+
+
+def describe(est, threads):
+    """One line for a dry run: what the estimate is and where it comes from."""
+    return (f"{est['particles']:.2g} particles x {est['steps']} steps: {est['wall_h']:.2g} h "
+            f"on {threads} thread{'s' * (threads > 1)}, {est['mem_mb']} MB")

@@ -1,0 +1,16 @@
+# Snakemake on a SLURM cluster: `snakemake all --workflow-profile workflow/profiles/slurm`
+# (needs `pip install -e ".[cluster]"`: snakemake-executor-plugin-slurm). What each job
+# asks for is stated once, in the rules: an SPH run's threads, memory and time limit come
+# from its size (awjpipe.cost, printed per job by `snakemake -n`); the small stages take
+# the defaults below. What a site changes is marked SITE.
+executor: slurm
+jobs: 100                   # jobs queued or running at once
+latency-wait: 60            # s: a shared filesystem may show a job's outputs late
+rerun-incomplete: true
+keep-going: true            # one failed run does not stop the others
+printshellcmds: true
+default-resources:
+  runtime: 30               # min: the stages after the SPH runs take seconds to minutes
+  mem_mb: 2000
+  # slurm_partition: compute     # SITE: the partition (the cluster's default if unset)
+  # slurm_account: my_project    # SITE: the account to charge (guessed from sacct if unset)
