@@ -66,6 +66,7 @@ def run(cfg, outdir):
             history["artificial_stress"].append(s.artificial_stress_work)
 
     wall0 = time.perf_counter()
+    track(solver)   # t = 0 in the history, so a run shorter than 10 steps has a budget
     solver.run_until(duration, track)
     partial = sum(np.array(history[k]) for k in ("kinetic", "strain", "viscous"))
     total = partial + np.array(history["artificial_stress"])
