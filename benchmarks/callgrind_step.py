@@ -7,10 +7,14 @@ one thread. The difference of the two totals is k steps' instructions: the start
 (Python, numba's cache load, the first step) cancels. Reports instructions per step
 and per particle-step, and the exponent of instructions per step against N.
 
-    python benchmarks/callgrind_step.py [--sizes 1e3 1e4 1e5] [--dims 2 3] [--steps 4]
+    python benchmarks/callgrind_step.py [--sizes 1e3 1e4 1e5] [--dims 2 3] [--steps 10]
 
-The kernels must be in numba's cache first (any run of benchmarks/throughput.py fills it);
-compiling under valgrind takes very long.
+Under valgrind the CPU looks different to LLVM, so numba would miss its cache and
+compile inside valgrind (more than 10 min for the first, 1e3-particle, run). Both the
+native warm-up that fills the cache and the counted runs therefore compile for
+NUMBA_CPU_NAME=generic: the counts are those of generic x86-64 code, not of the
+host-tuned code a normal run uses, and are for comparing versions of awjpipe with each
+other.
 """
 
 import argparse
@@ -42,14 +46,19 @@ def one(dim, size, steps):
     print(f"particles {solver.particles.n}")
 
 
+# one thread, generic code, and a fixed hash seed so the start-up is the same in both runs
+ENV = {**os.environ, "NUMBA_NUM_THREADS": "1", "NUMBA_CPU_NAME": "generic", "PYTHONHASHSEED": "0"}
+
+
 def instructions(dim, size, steps):
     """(total instructions, particles) of one run under callgrind."""
+    one_run = [sys.executable, __file__, "--one", str(dim), str(int(size)), str(steps)]
+    subprocess.run(one_run, check=True, capture_output=True, env=ENV)   # fills the cache
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         proc = subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
-             sys.executable, __file__, "--one", str(dim), str(int(size)), str(steps)],
-            capture_output=True, text=True, env={**os.environ, "NUMBA_NUM_THREADS": "1"})
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", *one_run],
+            capture_output=True, text=True, env=ENV)
         if proc.returncode:
             raise RuntimeError(proc.stderr[-3000:])
         total = int(re.search(r"^(?:summary|totals): (\d+)", out.read_text(), re.M).group(1))
@@ -61,7 +70,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=float, nargs="+", default=[1e3, 1e4, 1e5])
     ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
-    ap.add_argument("--steps", type=int, default=4)
+    ap.add_argument("--steps", type=int, default=10)
     ap.add_argument("--one", type=int, nargs=3, help=argparse.SUPPRESS)
     ap.add_argument("--out", type=Path, default=REPO / "results/benchmarks/callgrind_step.json")
     args = ap.parse_args()
@@ -73,6 +82,10 @@ def main():
         for size in args.sizes:
             short, n = instructions(dim, size, args.steps)
             long, _ = instructions(dim, size, 2 * args.steps)
+            if long <= short:
+                raise RuntimeError(f"{dim}D n={n}: {2 * args.steps} steps counted {long} "
+                                   f"instructions, {args.steps} steps {short}: the start-up "
+                                   "differed between the runs (a compile inside valgrind?)")
             per_step = (long - short) / args.steps
             rows.append({"dim": dim, "particles": n, "instructions_per_step": per_step,
                          "instructions_per_particle_step": per_step / n})

@@ -9,8 +9,8 @@ its resolved config and the throughput measured on the AWJ runs (docs/performanc
 - steps: the simulated time over the CFL step cfl h / (c + v), c the fastest material's
   longitudinal sound speed at rest and v the jet's speed (sph/time_step.py);
 - wall time: particles x steps / the measured particle-steps per second of the
-  dimension; more threads divide it by the measured 1->2 thread speed-up at most
-  (nothing past two threads was measured);
+  dimension, divided on 2 or more threads by the measured 1->2 thread speed-up (0.76 in
+  2D, where the second thread loses, and 1.26 in 3D; nothing past two was measured);
 - memory: a base for Python, numba and the I/O plus bytes per particle measured by
   benchmarks/scaling.py, doubled for headroom.
 
