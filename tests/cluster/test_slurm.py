@@ -73,6 +73,12 @@ def files(root):
             for p in root.rglob("*") if p.is_file() and "logs" not in p.parts}
 
 
+def runs_in_all():
+    """The SPH runs of the test DAG's target `all` (pit3d belongs to sph_3d)."""
+    return {run for case, points in plan("test")["cases"].items() if case != "pit3d"
+            for run, _ in points}
+
+
 def compared(name):
     return not any(name.endswith(suffix) for suffix in NOT_COMPARED)
 
@@ -106,10 +112,10 @@ def slurm_run(tmp_path_factory, pipeline):
     log, _ = first.communicate(timeout=1200)
     before = files(out)
     plan_after = planned_jobs(snakemake("all", "-n", *PROFILE, *cfg))
-    rerun_log = snakemake("all", *PROFILE, *cfg, timeout=1200)
+    snakemake("all", *PROFILE, *cfg, timeout=1200)
     return {"out": out, "local": local, "since": since, "cancelled": cancelled, "run": run,
             "first_rc": first.returncode, "first_log": log, "before": before,
-            "plan_after": plan_after, "after": files(out), "rerun_log": rerun_log}
+            "plan_after": plan_after, "after": files(out)}
 
 
 def test_a_cancelled_job_fails_the_first_run_and_only_its_chain_reruns(slurm_run):
@@ -130,10 +136,8 @@ def test_a_cancelled_job_fails_the_first_run_and_only_its_chain_reruns(slurm_run
 def test_every_sph_run_was_a_slurm_job(slurm_run):
     jobs = sacct(slurm_run["since"])
     done = {comment for state, comment in jobs.values() if state == "COMPLETED"}
-    runs = {run for case, points in plan("test")["cases"].items() if case != "pit3d"
-            for run, _ in points}   # pit3d is the target sph_3d, not in all
     impacts = impact_plan("test")["runs"]
-    assert {f"rule_simulate_wildcards_{r}" for r in runs} <= done
+    assert {f"rule_simulate_wildcards_{r}" for r in runs_in_all()} <= done
     assert {f"rule_impact_run_wildcards_{r}" for r in impacts} <= done
     assert jobs[slurm_run["cancelled"]][0] == "CANCELLED"
 
@@ -146,7 +150,7 @@ def test_slurm_outputs_equal_the_local_run_byte_for_byte(slurm_run):
     differ = sorted(k for k in made if remote[k] != local[k])
     assert not differ, differ
     points = sum(len({run for run, _ in pts}) for case, pts in plan("test")["cases"].items()
-                 if case != "pit3d")
+                 if case != "pit3d")   # a run shared by cases has a profile in each
     assert sum(k.endswith("profiles.nc") for k in made) == 2 * points   # SPH and two-scale
     assert sum(k.startswith("test/figures/") and k.endswith(".png") for k in made) == 8
 

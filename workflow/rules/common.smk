@@ -42,11 +42,12 @@ def run_resources(config_of):
     """Memory, time limit and a printed estimate of an SPH run rule's jobs, from the run's
     resolved config (`config_of(run)`) and awjpipe.cost: a cluster is asked for these
     (workflow/profiles/slurm) and `snakemake -n` prints them per job."""
-    def cost(wildcards, threads):
-        return estimate(config_of(wildcards.run), threads)
-    return {"mem_mb": lambda w, threads: cost(w, threads)["mem_mb"],
-            "runtime": lambda w, threads: cost(w, threads)["runtime_min"],
-            "estimate": lambda w, threads: describe(cost(w, threads), threads)}
+    @functools.cache
+    def cost(run, threads):   # once per job, not once per resource
+        return estimate(config_of(run), threads)
+    return {"mem_mb": lambda w, threads: cost(w.run, threads)["mem_mb"],
+            "runtime": lambda w, threads: cost(w.run, threads)["runtime_min"],
+            "estimate": lambda w, threads: describe(cost(w.run, threads), threads)}
 
 
 def case_runs(case):
