@@ -40,11 +40,11 @@ include: "workflow/rules/two_scale.smk"
 # the stages that read small tables and take seconds (a queued job costs more than they
 # do). The SPH runs and the stages that read their particles or evolve a surface are jobs.
 localrules: all, sph_3d, speed_vs_error, setup, impact_setup, study_setup, scale, erosion_fit,
-    claims, pit_top_view, profiles_by_angle, profiles_by_concentration, profiles_in_time,
-    depth_vs_vz, erosion_rate_vs_angle, verification_summary, impact_library_figure,
-    impact_table, two_scale_scale, two_scale_erosion_fit, two_scale_summary, study_table,
-    study_figure, study_convergence_figure, study_two_scale_table, study_two_scale_summary,
-    study_two_scale_figure
+    claims, throughput, pit_top_view, profiles_by_angle, profiles_by_concentration,
+    profiles_in_time, depth_vs_vz, erosion_rate_vs_angle, verification_summary,
+    impact_library_figure, impact_table, two_scale_scale, two_scale_erosion_fit,
+    two_scale_summary, study_table, study_figure, study_convergence_figure,
+    study_two_scale_table, study_two_scale_summary, study_two_scale_figure
 
 wildcard_constraints:
     run="[0-9a-f]{12}",
@@ -57,3 +57,4 @@ rule all:
         FIGURES,
         f"{OUT}/report/claims.csv",
         f"{OUT}/two_scale/summary.csv",
+        f"{OUT}/report/throughput.csv",

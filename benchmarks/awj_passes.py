@@ -21,10 +21,13 @@ from awjpipe.io.atomic import write_json
 from awjpipe.materials import params as P
 from awjpipe.materials.constitutive import update_state
 from awjpipe.sph import solver as solver_module
-from awjpipe.sph.equations import pair_rates
+from awjpipe.sph.artificial_stress import artificial_stress
+from awjpipe.sph.equations import deviatoric_rates, pair_rates
 from awjpipe.sph.fields import Gradients, Neighbours, PairState, Rates
 from awjpipe.sph.gradient_correction import solid_gradients
+from awjpipe.sph.guards import first_nonfinite
 from awjpipe.sph.neighbours import closest_pair
+from awjpipe.sph.time_step import time_step
 
 
 def solver_after(overrides):
@@ -73,13 +76,24 @@ def main():
     out = Rates(s.drho, s.acc, s.de, s.de_visc, s.de_art)
     opt = s.options
     given = opt.gradients_given
+    num = s.num
     passes = {
+        "artificial_stress": lambda: artificial_stress(s.table, pt.mat, pt.rho, pt.p, pt.s,
+                                                       s.dim, s.R, s._work, s._vecs),
         "solid_gradients": lambda: solid_gradients(state, nb, s.table, opt, grad),
         "pair_rates": lambda: pair_rates(state, nb, s.table, opt, grad, out),
+        "deviatoric_rates": lambda: deviatoric_rates(s.table, pt.mat, pt.s, s.L, s.ds,
+                                                     pt.eps_rate),
         "rates (all passes of one evaluation)": s.rates,
+        "time_step": lambda: time_step(pt.v, s.acc, pt.c, pt.kinematic, s.h, num.cfl,
+                                       num.cfl_acceleration),
         "update_state": lambda: update_state(s.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage,
                                              pt.dp, pt.eps_p, pt.eps_rate, pt.p, pt.c, False),
+        "first_nonfinite (guard)": lambda: first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p,
+                                                           pt.s),
         "closest_pair (guard)": lambda: closest_pair(pt.x, s.nbr, s.nnb),
+        "particles copy (step start)": pt.copy,
+        "neighbour staleness check": s._neighbours_stale,
         "neighbour rebuild": s._build_neighbours,
         "step": s.step,
     }

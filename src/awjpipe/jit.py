@@ -15,8 +15,11 @@ import hashlib
 import os
 from pathlib import Path
 
-# Idle OpenMP workers must sleep, not spin: between parallel kernels the main thread
-# runs NumPy bookkeeping, and spinning workers halved its speed on 2 cores.
+# Idle OpenMP workers sleep at once, not spin: between parallel kernels the main thread
+# runs NumPy bookkeeping, and spinning workers halved its speed on 2 cores (small scenes
+# on 2 threads took twice as long, two 2-thread runs side by side 4.5x). Waking a
+# sleeping worker costs about 90 us per parallel kernel, which a 2D run of ~1e4
+# particles alone on its cores wins back with GOMP_SPINCOUNT=300000 (docs/performance.md).
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 import numba  # noqa: E402

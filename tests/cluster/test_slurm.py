@@ -31,6 +31,7 @@ PROFILE = ["--workflow-profile", "workflow/profiles/slurm",
 BY_SQUEUE = ["--slurm-status-command", "squeue"]
 # provenance, not results: wall times, and files that name the run's folder
 NOT_COMPARED = {".timing.json", "run.json", "metrics.json", "calibration.json", "summary.csv",
+                "throughput.csv",
                 "hydra.yaml", "cli.log"}
 
 

@@ -8,6 +8,7 @@ import sys
 import pandas as pd
 import pytest
 
+from awjpipe.plan import impact_plan, plan
 from conftest import REPO, planned_jobs, snakemake
 FIGURES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration", "profiles_in_time",
            "erosion_rate_vs_angle", "verification_summary", "impact_library"]
@@ -30,6 +31,16 @@ def test_whole_dag_produces_figures_and_claims(pipeline):
     assert "no pit" not in depth["measured_two_scale"]
     summary = pd.read_csv(out / "test" / "two_scale" / "summary.csv").set_index("quantity")
     assert float(summary.loc["eta", "value"]) > 0
+    # the report's throughput: each AWJ run of the cases (the 3D run is not in `all`),
+    # then the impact library as a whole; the rates are the runs' own measurements
+    speed = pd.read_csv(out / "test" / "report" / "throughput.csv")
+    awj, library = speed.iloc[:-1], speed.iloc[-1]
+    runs = plan("test", [1])["cases"]
+    assert len(awj) == len({run for case in "ABC" for run, _ in runs[case]})
+    assert (awj["dim"] == 2).all() and (awj["threads"] == 1).all()
+    assert library["run"] == "impact library"
+    assert library["runs"] == len({p["run_id"] for p in impact_plan("test")["points"]})
+    assert (speed["particle_steps_per_s"] > 0).all()
 
 
 @pytest.mark.slow

@@ -76,3 +76,21 @@ rule claims:
         "../envs/awjpipe.yaml"
     script:
         "../scripts/claims.py"
+
+
+rule throughput:
+    input:
+        awj=[f"{OUT}/runs/{run}/run.json" for run in sorted({r for case in "ABC"
+                                                            for r in case_runs(case)})],
+        impacts=[f"{IMPACTS}/{run}/run.json" for run in sorted({p["run_id"]
+                                                                for p in IMPACT["points"]})],
+        code="src/awjpipe/analysis/throughput.py",
+    output:
+        report(f"{OUT}/report/throughput.csv", caption="../report/throughput.rst",
+               category="Performance"),
+    log:
+        f"{OUT}/logs/throughput.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/throughput.py"

@@ -4,6 +4,8 @@ failure hook, and closed-form metrics."""
 import math
 from pathlib import Path
 
+import numba
+
 from awjpipe.config.checks import ConfigError, integer, known_keys
 from awjpipe.io.state import write_state
 from awjpipe.materials.library import material_from_config
@@ -54,5 +56,6 @@ def metric(measured, target, unit, tolerance):
 def run_summary(solver, wall_time):
     dts = sorted(solver.dt_history) or [0.0]
     return {"steps": solver.steps, "simulated_time_s": solver.t, "wall_time_s": wall_time,
-            "particles": solver.particles.n, "dt_min_s": dts[0], "dt_max_s": dts[-1],
+            "particles": solver.particles.n, "threads": numba.get_num_threads(),
+            "dt_min_s": dts[0], "dt_max_s": dts[-1],
             "dt_median_s": dts[len(dts) // 2], "dt_limited_by": dict(solver.dt_limiter_counts)}

@@ -1,0 +1,106 @@
+"""What the second thread buys an AWJ step, and how idle OpenMP workers should wait.
+
+Each configuration runs in its own process (libgomp reads its wait policy once, when it
+loads): one thread; two threads whose idle workers sleep at once (GOMP_SPINCOUNT=0, what
+awjpipe does when NUMBA_NUM_THREADS is not set); two threads whose workers spin first
+(libgomp's default 300 000 spins, what awjpipe does when NUMBA_NUM_THREADS is set). The
+configurations alternate, --repeats times. Each process runs the AWJ scene (default:
+case B, standard, 60 deg) to --duration, then times --steps more steps of that solver;
+the median step time over the repeats is reported per configuration, with the cost of a
+parallel region from a tiny kernel in the same process.
+
+    python benchmarks/thread_wait.py [--duration 1e-7] [--steps 60] [--repeats 5]
+        [--set case=pit3d fidelity=draft ...]
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+CONFIGS = {"1 thread": {"NUMBA_NUM_THREADS": "1"},
+           "2 threads, workers sleep": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "0"},
+           "2 threads, workers spin": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "300000"}}
+
+
+DEFAULT = ["case=B", "fidelity=standard", "scene.angle=60"]
+
+
+def child(overrides, steps):
+    import numpy as np
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from awj_passes import solver_after
+    from awjpipe.jit import pjit, prange
+
+    @pjit
+    def touch(a):
+        for i in prange(a.shape[0]):
+            a[i] += 1.0
+
+    scratch = np.zeros(2000)
+    touch(scratch)
+    region = []
+    for _ in range(500):
+        t0 = time.perf_counter()
+        touch(scratch)
+        region.append(time.perf_counter() - t0)
+    solver, _ = solver_after(overrides)
+    times = []
+    for _ in range(steps):
+        t0 = time.perf_counter()
+        solver.step()
+        times.append(time.perf_counter() - t0)
+    print(json.dumps({"step_ms": 1e3 * sum(times) / steps,
+                      "region_us": 1e6 * statistics.median(region),
+                      "particles": solver.particles.n}))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=1e-7, help="simulated time first [s]")
+    ap.add_argument("--steps", type=int, default=60, help="steps timed after it")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--set", nargs="*", default=DEFAULT, help="the run's Hydra overrides")
+    ap.add_argument("--out", default="results/benchmarks/thread_wait.json")
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    key = "duration_3d" if "case=pit3d" in args.set else "duration"
+    overrides = [*args.set, f"fidelity.{key}={args.duration}"]
+    if args.child:
+        return child(overrides, args.steps)
+    runs = {name: [] for name in CONFIGS}
+    for rep in range(args.repeats):
+        for name, env in CONFIGS.items():
+            out = subprocess.run([sys.executable, __file__, "--child", "--duration",
+                                  str(args.duration), "--steps", str(args.steps),
+                                  "--set", *args.set],
+                                 env={**os.environ, **env}, capture_output=True, text=True,
+                                 check=True).stdout
+            runs[name].append(json.loads(out.strip().splitlines()[-1]))
+            print(f"repeat {rep + 1}/{args.repeats} {name}: "
+                  f"{runs[name][-1]['step_ms']:.2f} ms per step", flush=True)
+    base = statistics.median(r["step_ms"] for r in runs["1 thread"])
+    summary = {}
+    for name, rows in runs.items():
+        step = statistics.median(r["step_ms"] for r in rows)
+        summary[name] = {"step_ms": step, "speedup_vs_1_thread": base / step,
+                         "step_ms_all": [r["step_ms"] for r in rows],
+                         "region_us": statistics.median(r["region_us"] for r in rows)}
+        print(f"{name:26s} {step:6.2f} ms per step ({min(summary[name]['step_ms_all']):.2f}-"
+              f"{max(summary[name]['step_ms_all']):.2f}), x{base / step:.2f} of 1 thread; "
+              f"a parallel region {summary[name]['region_us']:.0f} us")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps({"overrides": overrides,
+                                          "particles": runs["1 thread"][0]["particles"],
+                                          "duration_s": args.duration, "steps": args.steps,
+                                          "configs": summary}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
