@@ -34,10 +34,10 @@ def one(dim, size, threads, steps):
 
     numba.set_num_threads(threads)
     pt, mats = elastic_block(dim, 400)
-    Solver(pt, mats, 1.0e-5, Numerics()).step()   # compile or cache load
+    Solver(pt, mats, 1.0e-5, Numerics(threads=threads)).step()   # compile or cache load
     baseline_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     pt, mats = elastic_block(dim, size)
-    solver = Solver(pt, mats, 1.0e-5, Numerics())
+    solver = Solver(pt, mats, 1.0e-5, Numerics(threads=threads))
     solver.step()
     t0 = time.perf_counter()
     for _ in range(steps):

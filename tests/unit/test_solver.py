@@ -10,7 +10,7 @@ from awjpipe.io.state import write_state
 from awjpipe.scenes.geometry import lattice
 from awjpipe.sph.numerics import Numerics
 from awjpipe.sph.particles import Particles
-from awjpipe.sph.solver import SimulationError, Solver
+from awjpipe.sph.solver import SERIAL_BELOW, SimulationError, Solver
 
 DX = 1.0e-5
 
@@ -91,6 +91,30 @@ def test_parallel_equals_serial(material, options):
     for serial, parallel in zip(*results):
         scale = max(np.abs(serial).max(), 1e-300)
         assert np.abs(serial - parallel).max() <= 1e-12 * scale
+
+
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
+def test_threads_zero_runs_small_sets_on_one_thread(material):
+    """sph.threads = 0 takes one thread below SERIAL_BELOW particles and every numba
+    thread from there; a count that is given is kept whatever the size."""
+    mats = [material("zro2")]
+    rho = mats[0].density
+
+    def block(n_side):
+        x = lattice([0.0, 0.0], [n_side * DX, n_side * DX], DX)
+        return Particles.create(x, np.zeros_like(x), rho * DX**2, rho, 0)
+
+    small, large = block(20), block(70)
+    assert small.n < SERIAL_BELOW <= large.n
+    try:
+        Solver(small, mats, DX, Numerics())
+        assert numba.get_num_threads() == 1
+        Solver(large, mats, DX, Numerics())
+        assert numba.get_num_threads() == numba.config.NUMBA_NUM_THREADS
+        Solver(small, mats, DX, Numerics(threads=2))
+        assert numba.get_num_threads() == 2
+    finally:
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
 
 
 class _Poisoned(Solver):

@@ -35,6 +35,10 @@ from awjpipe.sph.neighbours import CellGrid, closest_pair, neighbour_list
 from awjpipe.sph.time_step import time_step
 
 
+# particles below which sph.threads = 0 runs on one thread (docs/performance.md)
+SERIAL_BELOW = 4000
+
+
 class SimulationError(RuntimeError):
     """The run cannot continue (time step at its floor, NaN or Inf)."""
 
@@ -65,8 +69,6 @@ class Solver:
             raise ConfigError("particles: the scene produced no particles")
         if particles.mat.min() < 0 or particles.mat.max() >= len(materials):
             raise ConfigError(f"particles.mat: allowed [0, {len(materials) - 1}]")
-        if numerics.threads:
-            numba.set_num_threads(min(numerics.threads, numba.config.NUMBA_NUM_THREADS))
         self.particles = particles
         self.materials = list(materials)
         self.table = np.ascontiguousarray(np.stack([m.row for m in self.materials]))
@@ -99,6 +101,7 @@ class Solver:
         self.dt_limiter_counts = {"cfl": 0, "acceleration": 0, "requested": 0}
         self._width = 32 if self.dim == 2 else 128
         n = particles.n
+        self._set_threads()
         self._alloc(n)
         update_state(self.table, particles.mat, particles.rho, particles.e, particles.s,
                      particles.damage, particles.dp, particles.eps_p, particles.eps_rate,
@@ -124,6 +127,14 @@ class Solver:
         self._work = np.zeros((n, 3, 3))
         self._vecs = np.zeros((n, 3, 3))
 
+    def _set_threads(self):
+        """sph.threads, or with 0 one thread below SERIAL_BELOW particles and all above:
+        there waking the second thread for each parallel kernel costs more than it
+        saves (docs/performance.md)."""
+        threads = self.num.threads or (1 if self.particles.n < SERIAL_BELOW
+                                       else numba.config.NUMBA_NUM_THREADS)
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+
     def _build_neighbours(self):
         pt = self.particles
         grid = CellGrid(pt.x, self.radius)
@@ -137,6 +148,7 @@ class Solver:
         update_state(self.table, new.mat, new.rho, new.e, new.s, new.damage, new.dp,
                      new.eps_p, new.eps_rate, new.p, new.c, False)
         self.particles = self.particles.extend(new)
+        self._set_threads()
         self._alloc(self.particles.n)
         self._build_neighbours()
 
@@ -144,6 +156,7 @@ class Solver:
         """Take out the particles where mask is true and return them."""
         gone = self.particles.subset(mask)
         self.particles = self.particles.subset(~mask)
+        self._set_threads()
         self._alloc(self.particles.n)
         self._build_neighbours()
         return gone
