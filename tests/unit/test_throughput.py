@@ -15,7 +15,7 @@ def run_json(path, **fields):
 
 
 def test_library_rate_is_its_particle_steps_over_its_summed_wall_time(tmp_path):
-    awj = run_json(tmp_path / "runs" / "abc", case="B", angle_deg=30.0, concentration=1.0,
+    awj = run_json(tmp_path / "runs" / "abc", case="B", angle_deg=30.0, concentration=0.01,
                    dim=2, threads=1, particles=1000, steps=50, wall_time_s=2.0,
                    particle_steps_per_s=2.5e4)
     impacts = [run_json(tmp_path / "impacts" / name, dim=2, threads=1, particles=n, steps=10,
@@ -25,7 +25,7 @@ def test_library_rate_is_its_particle_steps_over_its_summed_wall_time(tmp_path):
     throughput_stage([awj], impacts, out)
     table = pd.read_csv(out)
     assert list(table["run"]) == ["abc", "impact library"]
-    assert table.loc[0, "what"] == "AWJ case B, 30 deg, 1 % abrasive"
+    assert table.loc[0, "what"] == "AWJ 30 deg, 1 % abrasive"
     assert table.loc[0, "particle_steps_per_s"] == pytest.approx(2.5e4)
     library = table.iloc[1]
     # (100 x 1 + 300 x 3) particle-steps in 4 s: not the mean of the two rates (200)

@@ -32,8 +32,9 @@ def throughput_stage(awj_runs, impact_runs, out_path):
     for path in awj_runs:
         run, wall, particle_steps = _read(path)
         rows.append({"run": Path(path).parent.name,
-                     "what": f"AWJ case {run['case']}, {run['angle_deg']:g} deg, "
-                             f"{run['concentration']:g} % abrasive",
+                     # a run serves every case with its physics, so it is named by that
+                     "what": f"AWJ {run['angle_deg']:g} deg, "
+                             f"{100 * run['concentration']:g} % abrasive",
                      "dim": run["dim"], "threads": run["threads"], "runs": 1,
                      "particles": run["particles"], "steps": run["steps"], "wall_s": wall,
                      "particle_steps_per_s": particle_steps / wall if wall > 0 else 0.0})
