@@ -26,8 +26,9 @@ def _read(path):
 
 
 def throughput_stage(awj_runs, impact_runs, out_path):
-    """throughput.csv: one row per AWJ run, then one for the impact library as a whole
-    (its particle-steps over its summed wall time) and the median of its runs."""
+    """throughput.csv: one row per AWJ run, then one for the impact library as a whole:
+    its particle-steps over its summed wall time, its steps summed, the particles of its
+    median run."""
     rows = []
     for path in awj_runs:
         run, wall, particle_steps = _read(path)
