@@ -1,9 +1,9 @@
 """What the second thread buys an AWJ step, and how idle OpenMP workers should wait.
 
 Each configuration runs in its own process (libgomp reads its wait policy once, when it
-loads): one thread; two threads whose idle workers sleep at once (GOMP_SPINCOUNT=0, what
-awjpipe does when NUMBA_NUM_THREADS is not set); two threads whose workers spin first
-(libgomp's default 300 000 spins, what awjpipe does when NUMBA_NUM_THREADS is set). The
+loads): one thread; two threads whose idle workers sleep at once (GOMP_SPINCOUNT=0, with
+OMP_WAIT_POLICY=PASSIVE awjpipe's default, src/awjpipe/jit.py); two threads whose workers
+spin first (GOMP_SPINCOUNT=300000, libgomp's own default, which a user sets). The
 configurations alternate, --repeats times. Each process runs the AWJ scene (default:
 case B, standard, 60 deg) to --duration, then times --steps more steps of that solver;
 the median step time over the repeats is reported per configuration, with the cost of a
@@ -22,11 +22,11 @@ import sys
 import time
 from pathlib import Path
 
+from awjpipe.io.atomic import write_json
+
 CONFIGS = {"1 thread": {"NUMBA_NUM_THREADS": "1"},
            "2 threads, workers sleep": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "0"},
            "2 threads, workers spin": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "300000"}}
-
-
 DEFAULT = ["case=B", "fidelity=standard", "scene.angle=60"]
 
 
@@ -94,11 +94,10 @@ def main():
         print(f"{name:26s} {step:6.2f} ms per step ({min(summary[name]['step_ms_all']):.2f}-"
               f"{max(summary[name]['step_ms_all']):.2f}), x{base / step:.2f} of 1 thread; "
               f"a parallel region {summary[name]['region_us']:.0f} us")
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps({"overrides": overrides,
-                                          "particles": runs["1 thread"][0]["particles"],
-                                          "duration_s": args.duration, "steps": args.steps,
-                                          "configs": summary}, indent=1))
+    write_json(Path(args.out), {"overrides": overrides,
+                                "particles": runs["1 thread"][0]["particles"],
+                                "duration_s": args.duration, "steps": args.steps,
+                                "configs": summary})
     return 0
 
 
