@@ -6,7 +6,8 @@ cantilever mode's velocity profile
   v_y(x) = V f(x)/f(L),  f = (sin kL + sinh kL)(cos kx - cosh kx) - (cos kL + cosh kL)(sin kx - sinh kx),
 V = tip_speed_fraction * sqrt(K/rho). The tip velocity starts at its maximum and
 crosses zero at T/4 and 3T/4: the measured period is twice the time between those
-two crossings, so 1.1 closed-form periods suffice for a period up to 45 % longer.
+two crossings, so 1.1 closed-form periods suffice for a period up to 45 % longer. The
+run stops at the second crossing: nothing after it enters the period.
 """
 
 import math
@@ -64,21 +65,21 @@ def run(cfg, outdir):
     tip_ids = pt.pid[x[:, 0] > length - dx]  # before the solver reorders pt
     solver = make_solver(cfg, pt, [plate], dx, outdir)
     period = closed_form_period(plate, length, thick)
-    times, tip = [], []
-
-    def track(s):
-        p = s.particles
-        times.append(s.t)
-        tip.append(float(p.v[np.isin(p.pid, tip_ids), 1].mean()))
-
+    t_end = periods * period
+    times, tip, crossings = [0.0], [tip_velocity(solver.particles, tip_ids)], []
     wall0 = time.perf_counter()
-    solver.run_until(periods * period, track)
-    t, y = np.array(times), np.array(tip)
-    crossings = []
-    for k in range(1, len(y)):
-        if y[k - 1] * y[k] < 0.0:
-            crossings.append(t[k - 1] - y[k - 1] * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
-    measured = 2.0 * (crossings[1] - crossings[0]) if len(crossings) >= 2 else float("nan")
+    while solver.t < t_end * (1.0 - 1e-12) and len(crossings) < 2:
+        solver.step(t_end - solver.t)
+        times.append(solver.t)
+        tip.append(tip_velocity(solver.particles, tip_ids))
+        if tip[-2] * tip[-1] < 0.0:   # linear interpolation between the two steps
+            crossings.append(times[-2] - tip[-2] * (times[-1] - times[-2]) / (tip[-1] - tip[-2]))
+    measured = 2.0 * (crossings[1] - crossings[0]) if len(crossings) == 2 else float("nan")
     return {"metrics": {"period": metric(measured, period, "s", TOLERANCE)},
-            "tip_speed_max_m_s": float(np.abs(y).max()),
+            "tip_speed_max_m_s": float(np.abs(tip).max()),
             "run": run_summary(solver, time.perf_counter() - wall0)}
+
+
+def tip_velocity(pt, tip_ids):
+    """Mean vertical velocity [m/s] of the particles in the tip's last layer."""
+    return float(pt.v[np.isin(pt.pid, tip_ids), 1].mean())
