@@ -7,7 +7,8 @@ its resolved config and the throughput measured on the AWJ runs (docs/performanc
   patch, (12 g + 2 n_w)(5 g + n_w) for g spacings across the grain, plus the grain,
   pi g^2 / 4, and its carrier, the band w (1/2 + w) g^2 behind it (w = carrier_width);
 - steps: the simulated time over the CFL step cfl h / (c + v), c the fastest material's
-  longitudinal sound speed at rest and v the jet's speed (sph/time_step.py);
+  longitudinal sound speed at rest (with sph.strain_free_speed = bulk, the bulk speed of
+  grains too small to resolve strain) and v the jet's speed (sph/time_step.py);
 - wall time: particles x steps / the measured particle-steps per second of the
   dimension, divided on 2 or more threads by the measured 1->2 thread speed-up (0.76 in
   2D, where the second thread loses, and 1.26 in 3D; nothing past two was measured);
@@ -35,11 +36,22 @@ BASE_MEMORY_MB = 600                     # one awjpipe-simulate process before i
 MIN_RUNTIME_MIN = 10                     # a cluster's queue pays off above this anyway
 
 
-def _fastest_sound_speed(scene):
+def _grain_resolves_strain(cells_across, sph):
+    """Whether a grain this many spacings across has a velocity gradient: a lone particle
+    never does, and with the gradient correction a grain of 2 x 2 does not span M either
+    (3 x 3 does: tests/unit/test_solver.py)."""
+    return cells_across >= (3 if sph["gradient_correction"] else 2)
+
+
+def _fastest_sound_speed(scene, grain_cells, sph):
+    strain_free = (sph["strain_free_speed"] == "bulk"
+                   and not _grain_resolves_strain(grain_cells, sph))
     with warnings.catch_warnings():   # the run itself reports a material's inconsistencies
         warnings.simplefilter("ignore")
-        return max(material_from_config(name, m).longitudinal_speed
-                   for name, m in scene["materials"].items())
+        materials = {name: material_from_config(name, m)
+                     for name, m in scene["materials"].items()}
+    return max(m.bulk_speed if strain_free and name == "abrasive" else m.longitudinal_speed
+               for name, m in materials.items())
 
 
 def _awj_size(cfg):
@@ -50,7 +62,7 @@ def _awj_size(cfg):
     radius = 0.5 * scene["nozzle_diameter"] / dx
     cross = 2 * radius if dim == 2 else math.pi * radius ** 2
     column = cross * (scene["standoff"] + scene["speed"] * fid["duration"]) / dx
-    return dim, dx, block + column, float(fid["duration"])
+    return dim, dx, block + column, float(fid["duration"]), int(scene["abrasive_size"])
 
 
 def _impact_size(cfg):
@@ -62,7 +74,7 @@ def _impact_size(cfg):
     grain_and_carrier = math.pi / 4 * g ** 2 + w * (0.5 + w) * g ** 2   # the band behind it
     normal_speed = scene["speed"] * math.sin(math.radians(scene["angle"]))
     duration = scene["duration"] * d / normal_speed * int(scene["impacts"])
-    return 2, d / g, patch + grain_and_carrier, duration
+    return 2, d / g, patch + grain_and_carrier, duration, g
 
 
 SIZES = {"awj": _awj_size, "impact": _impact_size}
@@ -74,9 +86,10 @@ def estimate(cfg, threads=1):
     size = SIZES.get(cfg["scene"]["name"])
     if size is None:
         return None
-    dim, dx, particles, duration = size(cfg)
+    dim, dx, particles, duration, grain_cells = size(cfg)
     sph = cfg["sph"]
-    dt = sph["cfl"] * sph["hdx"] * dx / (_fastest_sound_speed(cfg["scene"]) + cfg["scene"]["speed"])
+    signal = _fastest_sound_speed(cfg["scene"], grain_cells, sph) + cfg["scene"]["speed"]
+    dt = sph["cfl"] * sph["hdx"] * dx / signal
     steps = duration / dt
     speedup = 1.0 if threads < 2 else TWO_THREAD_SPEEDUP[dim]
     wall_s = particles * steps / (THROUGHPUT[dim] * speedup)

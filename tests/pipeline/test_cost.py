@@ -1,11 +1,13 @@
 """awjpipe.cost against the runs of the test-fidelity DAG: what a cluster is asked for
-must cover what the runs used."""
+must cover what the runs used; and its step follows the numerics' signal speeds."""
 
 import json
+import math
 
 import pytest
 import yaml
 
+from awjpipe.config.compose import compose_config
 from awjpipe.cost import estimate, threads_for
 
 
@@ -28,3 +30,20 @@ def test_the_estimate_covers_the_runs_it_plans_for(pipeline):
             assert 0.75 * run["steps"] <= est["steps"] <= run["steps"], (path, est)
         assert est["particles"] >= run["particles"], (path, est)   # an upper bound
         assert est["runtime_min"] * 60 >= 10 * run["wall_time_s"]
+
+
+def test_strain_free_grains_at_their_bulk_speed_take_fewer_steps():
+    """With sph.strain_free_speed = bulk the estimate's step is set by one-particle grains
+    at alumina's bulk speed; a resolved grain (4 spacings) keeps its longitudinal speed,
+    and one of 2 spacings, which does not span M, takes the bulk speed too."""
+    bulk = ["sph.strain_free_speed=bulk"]
+    awj = ["case=B", "fidelity=standard"]
+    alumina = compose_config(awj)["scene"]["materials"]["abrasive"]
+    c_b = alumina["eos"]["C"]
+    c_l = math.hypot(c_b, math.sqrt(4.0 * alumina["shear_modulus"] / (3.0 * alumina["density"])))
+    ratio = estimate(compose_config(awj))["steps"] / estimate(compose_config(awj + bulk))["steps"]
+    assert ratio == pytest.approx((c_l + 300.0) / (c_b + 300.0), rel=1e-3)
+    for fidelity, changes in (("standard", False), ("test", True)):
+        impact = ["scene=impact", f"fidelity={fidelity}"]
+        steps = [estimate(compose_config(impact + extra))["steps"] for extra in ([], bulk)]
+        assert (steps[1] < 0.9 * steps[0]) == changes, (fidelity, steps)

@@ -23,6 +23,7 @@ from awjpipe.materials.catalog import load_material
     (["sph.kernel=gaussian"], "sph.kernel"),
     (["sph.hourglass=-1"], "sph.hourglass"),
     (["sph.interface_viscosity=slippery"], "sph.interface_viscosity"),
+    (["sph.strain_free_speed=shear"], "sph.strain_free_speed"),
     (["scene.column_length=2"], "scene.column_length"),
     (["scene.wall_layers=1"], "scene.wall_layers"),
     (["scene.speed=0"], "scene.speed"),

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from awjpipe.io.state import write_state
+from awjpipe.materials import params as P
 from awjpipe.scenes.geometry import lattice
 from awjpipe.sph.numerics import Numerics
 from awjpipe.sph.particles import Particles
@@ -159,6 +160,35 @@ def test_time_step_floor_stops_run(material):
     with pytest.raises(SimulationError, match=r"^step 1, .*below the floor .*CFL"):
         solver.step()
     assert solver.steps == 0
+
+
+@pytest.mark.parametrize("options, grain_cells, bulk", [
+    ({}, 1, True), ({}, 2, False), (CORRECTED, 1, True), (CORRECTED, 2, True),
+    (CORRECTED, 3, False), ({"strain_free_speed": "longitudinal"}, 1, False)])
+def test_a_solid_that_resolves_no_strain_can_signal_at_its_bulk_speed(material, options,
+                                                                       grain_cells, bulk):
+    """Water at rest around a square alumina grain: the first step is CFL-limited by the
+    grain. With sph.strain_free_speed = bulk it is at the grain's bulk speed where its
+    velocity gradient is zero by construction (one particle, and with the gradient
+    correction a grain whose particles do not span M: 2 x 2, not 3 x 3), and at its
+    longitudinal speed where the grain resolves strain; the default is longitudinal."""
+    mats = [material("water"), material("abrasive")]
+    x = lattice([0.0, 0.0], [9 * DX, 9 * DX], DX)
+    middle = 4.5 * DX if grain_cells % 2 else 5.0 * DX   # a lattice site or between four
+    centre = np.abs(x - middle).max(axis=1) < 0.5 * grain_cells * DX
+    assert centre.sum() == grain_cells**2
+    parts = [Particles.create(x[~centre], np.zeros((int((~centre).sum()), 2)),
+                              1000.0 * DX**2, 1000.0, 0),
+             Particles.create(x[centre], np.zeros((grain_cells**2, 2)),
+                              mats[1].density * DX**2, mats[1].density, 1)]
+    solver = Solver(Particles.concatenate(parts), mats, DX,
+                    Numerics(**{"strain_free_speed": "bulk", **options}))
+    dt = solver.step()
+    c_long = mats[1].longitudinal_speed
+    c_bulk = np.sqrt(c_long**2 - 4.0 * mats[1].row[P.SHEAR] / (3.0 * mats[1].density))
+    expected = 0.3 * 1.3 * DX / (c_bulk if bulk else c_long)
+    assert dt == pytest.approx(expected, rel=1e-9)
+    assert solver.dt_limiter_counts["cfl"] == 1
 
 
 def test_the_closest_approach_names_its_pair(material):

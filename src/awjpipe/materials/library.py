@@ -45,6 +45,11 @@ class Material:
         r = self.row
         return math.sqrt(r[P.C_REF] ** 2 + 4.0 * r[P.SHEAR] / (3.0 * r[P.RHO0]))
 
+    @property
+    def bulk_speed(self) -> float:
+        """Reference bulk sound speed at rest [m/s]."""
+        return float(self.row[P.C_REF])
+
 
 def material_from_config(name: str, cfg, prefix: str | None = None) -> Material:
     """Validate one material's config mapping and pack it; errors name the key."""

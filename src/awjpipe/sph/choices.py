@@ -9,3 +9,7 @@ KERNELS = {"cubic_spline": CUBIC_SPLINE, "wendland_c2": WENDLAND_C2}
 INTERFACE_PAIR, INTERFACE_NORMAL, INTERFACE_NONE = 0, 1, 2
 INTERFACE_VISCOSITY = {"pair": INTERFACE_PAIR, "normal": INTERFACE_NORMAL,
                        "none": INTERFACE_NONE}
+
+# sph.strain_free_speed: the CFL signal speed of a solid whose velocity gradient is zero
+# by construction (sph/time_step.py)
+STRAIN_FREE_SPEEDS = ("longitudinal", "bulk")

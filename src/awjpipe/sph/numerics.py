@@ -3,7 +3,7 @@
 from dataclasses import dataclass
 
 from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
-from awjpipe.sph.choices import INTERFACE_VISCOSITY, KERNELS
+from awjpipe.sph.choices import INTERFACE_VISCOSITY, KERNELS, STRAIN_FREE_SPEEDS
 
 
 @dataclass
@@ -24,6 +24,7 @@ class Numerics:
     gradient_correction: bool = False  # corrected kernel gradient in the solids' pair terms
     hourglass: float = 0.0           # damping of the velocity the solids' gradient misses
     threads: int = 0                 # 0 = one below solver.SERIAL_BELOW particles, else all
+    strain_free_speed: str = "longitudinal"  # CFL speed of solids with L = 0 by construction
 
 
 def numerics_from_config(cfg, prefix="sph") -> Numerics:
@@ -50,6 +51,8 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
         gradient_correction=_flag(cfg, "gradient_correction", prefix, d.gradient_correction),
         hourglass=number(cfg, "hourglass", prefix, low=0, high=10, default=d.hourglass),
         threads=integer(cfg, "threads", prefix, low=0, high=1024, default=d.threads),
+        strain_free_speed=choice(cfg, "strain_free_speed", prefix, STRAIN_FREE_SPEEDS,
+                                 default=d.strain_free_speed),
     )
 
 

@@ -1,16 +1,56 @@
-"""The explicit time step: the smaller of the CFL limit cfl h / (c_i + |v_i|), with each
-material's own sound speed (longitudinal for solids), and the acceleration limit
-cfl_a sqrt(h / |a_i|) over non-kinematic particles (Monaghan, Annu. Rev. Astron.
-Astrophys. 30, 1992)."""
+"""The explicit time step: the smaller of the CFL limit cfl h / (c_i + |v_i|) and the
+acceleration limit cfl_a sqrt(h / |a_i|) over non-kinematic particles (Monaghan, Annu.
+Rev. Astron. Astrophys. 30, 1992).
+
+c_i is each material's own sound speed: longitudinal, sqrt(c_b^2 + 4 G / (3 rho)), for a
+solid, and with sph.strain_free_speed = bulk the bulk speed c_b for a solid whose
+velocity gradient L is zero by construction, so that its deviatoric stress cannot
+change: no shear wave crosses it, and only its EOS stiffness answers its neighbours. L is zero by
+construction for a solid particle with no particle of its own material in its support
+(a one-particle grain, a fragment: equations.py takes L from pairs of one material),
+and with sph.gradient_correction wherever its own particles do not span M_i
+(gradient_correction.py: grains of a few particles).
+"""
 
 import math
 
 from awjpipe.jit import njit
+from awjpipe.materials import params as P
+from awjpipe.sph.kernels import SUPPORT
 
 
 @njit
-def time_step(v, acc, c, kinematic, h, cfl, cfl_acc):
-    """(dt [s], particle index, criterion: 0 CFL, 1 acceleration)."""
+def mark_shear_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
+    """out[i] = True for a solid particle whose L is zero by construction; own_gradient
+    and correct as the last rates evaluation left them (fields.Gradients,
+    sph.gradient_correction)."""
+    n, dim = x.shape
+    radius2 = (SUPPORT * h) ** 2
+    for i in range(n):
+        out[i] = False
+        if table[mat[i], P.STRENGTH] == P.STRENGTH_NONE:
+            continue
+        if correct:
+            out[i] = not own_gradient[i]
+            continue
+        out[i] = True
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            if mat[j] != mat[i]:
+                continue
+            r2 = 0.0
+            for d in range(dim):
+                r2 += (x[i, d] - x[j, d]) ** 2
+            if r2 < radius2:
+                out[i] = False
+                break
+
+
+# a pass of its own: with the neighbour scan inlined in this loop it took 8x as long
+@njit
+def time_step(v, acc, rho, c, mat, kinematic, shear_free, table, h, cfl, cfl_acc):
+    """(dt [s], particle index, criterion: 0 CFL, 1 acceleration); shear_free from
+    mark_shear_free."""
     n, dim = v.shape
     best, who, crit = math.inf, -1, 0
     for i in range(n):
@@ -19,7 +59,11 @@ def time_step(v, acc, c, kinematic, h, cfl, cfl_acc):
         for d in range(dim):
             vv += v[i, d] ** 2
             aa += acc[i, d] ** 2
-        dt = cfl * h / (c[i] + math.sqrt(vv))
+        signal = c[i]
+        if shear_free[i]:
+            shear = 4.0 * table[mat[i], P.SHEAR] / (3.0 * rho[i])
+            signal = math.sqrt(max(c[i] * c[i] - shear, 0.0))
+        dt = cfl * h / (signal + math.sqrt(vv))
         if dt < best:
             best, who, crit = dt, i, 0
         if not kinematic[i] and aa > 0.0:
