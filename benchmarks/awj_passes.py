@@ -27,7 +27,7 @@ from awjpipe.sph.fields import Gradients, Neighbours, PairState, Rates
 from awjpipe.sph.gradient_correction import solid_gradients
 from awjpipe.sph.guards import first_nonfinite
 from awjpipe.sph.neighbours import closest_pair
-from awjpipe.sph.time_step import mark_shear_free, time_step
+from awjpipe.sph.time_step import mark_strain_free, time_step
 
 
 def solver_after(overrides):
@@ -86,11 +86,11 @@ def main():
                                                      pt.eps_rate),
         "rates (all passes of one evaluation)": s.rates,
         "time_step": lambda: time_step(pt.v, s.acc, pt.rho, pt.c, pt.mat, pt.kinematic,
-                                       s.shear_free, s.table, s.h, num.cfl,
+                                       s.strain_free, s.table, s.h, num.cfl,
                                        num.cfl_acceleration),
-        "mark_shear_free (sph.strain_free_speed = bulk)": lambda: mark_shear_free(
+        "mark_strain_free (for bulk)": lambda: mark_strain_free(
             pt.x, pt.mat, s.nbr, s.nnb, s.table, s.own_gradient, opt.correct, s.h,
-            s.shear_free),
+            s.strain_free),
         "update_state": lambda: update_state(s.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage,
                                              pt.dp, pt.eps_p, pt.eps_rate, pt.p, pt.c, False),
         "first_nonfinite (guard)": lambda: first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p,

@@ -5,9 +5,8 @@ the step give a half-step predictor, rates at the half step give the full step.
 The step is the smaller of the CFL limit cfl h / (c_i + |v_i|), with each
 material's own sound speed (longitudinal for solids; with sph.strain_free_speed = bulk,
 bulk for a solid whose velocity gradient is zero by construction: time_step.py), and the
-acceleration limit
-cfl_a sqrt(h / |a_i|) (Monaghan 1992). History variables (damage, plastic strain,
-bulking) are committed once per step, at the corrector.
+acceleration limit cfl_a sqrt(h / |a_i|) (Monaghan 1992). History variables (damage,
+plastic strain, bulking) are committed once per step, at the corrector.
 
 Guards: a step below the floor, two particles closer than `pair_distance_floor`
 spacings (interpenetration, which precedes the NaN of an unstable run and can
@@ -34,7 +33,7 @@ from awjpipe.sph.gradient_correction import solid_gradients
 from awjpipe.sph.guards import FIELDS_CHECKED, first_nonfinite
 from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
 from awjpipe.sph.neighbours import CellGrid, closest_pair, neighbour_list
-from awjpipe.sph.time_step import mark_shear_free, time_step
+from awjpipe.sph.time_step import mark_strain_free, time_step
 
 
 # particles below which sph.threads = 0 runs on one thread (docs/performance.md)
@@ -122,7 +121,7 @@ class Solver:
         self.minv = np.zeros((n, 3, 3))   # kernel-correction matrices (sph.gradient_correction)
         self.m_own = np.zeros((n, 3, 3))  # scratch: M over a solid's own material only
         self.own_gradient = np.zeros(n, np.bool_)   # where that spans, so L is the solid's own
-        self.shear_free = np.zeros(n, np.bool_)     # solids at their bulk speed (time_step.py)
+        self.strain_free = np.zeros(n, np.bool_)    # solids at their bulk speed (time_step.py)
         # each solid material's colour gradient [1/m] (sph.interface_viscosity)
         self.colour = np.zeros((n, len(self.materials), 3))
         self.fill = np.zeros(n)
@@ -201,10 +200,10 @@ class Solver:
         start = pt.copy()
         self.rates()
         if self.num.strain_free_speed == "bulk":
-            mark_shear_free(pt.x, pt.mat, self.nbr, self.nnb, self.table, self.own_gradient,
-                            self.options.correct, self.h, self.shear_free)
+            mark_strain_free(pt.x, pt.mat, self.nbr, self.nnb, self.table, self.own_gradient,
+                             self.options.correct, self.h, self.strain_free)
         dt, who, crit = time_step(pt.v, self.acc, pt.rho, pt.c, pt.mat, pt.kinematic,
-                                  self.shear_free, self.table, self.h, self.num.cfl,
+                                  self.strain_free, self.table, self.h, self.num.cfl,
                                   self.num.cfl_acceleration)
         if not dt >= self.num.dt_floor:
             self._fail(start, self._floor_message(dt, who, crit))

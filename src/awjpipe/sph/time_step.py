@@ -5,10 +5,10 @@ Rev. Astron. Astrophys. 30, 1992).
 c_i is each material's own sound speed: longitudinal, sqrt(c_b^2 + 4 G / (3 rho)), for a
 solid, and with sph.strain_free_speed = bulk the bulk speed c_b for a solid whose
 velocity gradient L is zero by construction, so that its deviatoric stress cannot
-change: no shear wave crosses it, and only its EOS stiffness answers its neighbours. L is zero by
-construction for a solid particle with no particle of its own material in its support
-(a one-particle grain, a fragment: equations.py takes L from pairs of one material),
-and with sph.gradient_correction wherever its own particles do not span M_i
+change: no shear wave crosses it, and only its EOS stiffness answers its neighbours.
+L is zero by construction for a solid particle with no particle of its own material in
+its support (a one-particle grain, a fragment: equations.py takes L from pairs of one
+material), and with sph.gradient_correction wherever its own particles do not span M_i
 (gradient_correction.py: grains of a few particles).
 """
 
@@ -20,7 +20,7 @@ from awjpipe.sph.kernels import SUPPORT
 
 
 @njit
-def mark_shear_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
+def mark_strain_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
     """out[i] = True for a solid particle whose L is zero by construction; own_gradient
     and correct as the last rates evaluation left them (fields.Gradients,
     sph.gradient_correction)."""
@@ -48,9 +48,9 @@ def mark_shear_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
 
 # a pass of its own: with the neighbour scan inlined in this loop it took 8x as long
 @njit
-def time_step(v, acc, rho, c, mat, kinematic, shear_free, table, h, cfl, cfl_acc):
-    """(dt [s], particle index, criterion: 0 CFL, 1 acceleration); shear_free from
-    mark_shear_free."""
+def time_step(v, acc, rho, c, mat, kinematic, strain_free, table, h, cfl, cfl_acc):
+    """(dt [s], particle index, criterion: 0 CFL, 1 acceleration); strain_free from
+    mark_strain_free."""
     n, dim = v.shape
     best, who, crit = math.inf, -1, 0
     for i in range(n):
@@ -60,7 +60,7 @@ def time_step(v, acc, rho, c, mat, kinematic, shear_free, table, h, cfl, cfl_acc
             vv += v[i, d] ** 2
             aa += acc[i, d] ** 2
         signal = c[i]
-        if shear_free[i]:
+        if strain_free[i]:
             shear = 4.0 * table[mat[i], P.SHEAR] / (3.0 * rho[i])
             signal = math.sqrt(max(c[i] * c[i] - shear, 0.0))
         dt = cfl * h / (signal + math.sqrt(vv))
