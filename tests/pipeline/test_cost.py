@@ -33,17 +33,20 @@ def test_the_estimate_covers_the_runs_it_plans_for(pipeline):
 
 
 def test_strain_free_grains_at_their_bulk_speed_take_fewer_steps():
-    """With sph.strain_free_speed = bulk the estimate's step is set by one-particle grains
-    at alumina's bulk speed; a resolved grain (4 spacings) keeps its longitudinal speed,
-    and one of 2 spacings, which does not span M, takes the bulk speed too."""
-    bulk = ["sph.strain_free_speed=bulk"]
+    """With sph.strain_free_speed = bulk, the default, the estimate's step is set by
+    one-particle grains at alumina's bulk speed (longitudinal: at their longitudinal
+    speed); a resolved grain (4 spacings) keeps its longitudinal speed, and one of 2
+    spacings, which does not span M, takes the bulk speed too."""
+    longitudinal = ["sph.strain_free_speed=longitudinal"]
     awj = ["case=B", "fidelity=standard"]
     alumina = compose_config(awj)["scene"]["materials"]["abrasive"]
     c_b = alumina["eos"]["C"]
     c_l = math.hypot(c_b, math.sqrt(4.0 * alumina["shear_modulus"] / (3.0 * alumina["density"])))
-    ratio = estimate(compose_config(awj))["steps"] / estimate(compose_config(awj + bulk))["steps"]
+    ratio = (estimate(compose_config(awj + longitudinal))["steps"]
+             / estimate(compose_config(awj))["steps"])
     assert ratio == pytest.approx((c_l + 300.0) / (c_b + 300.0), rel=1e-3)
     for fidelity, changes in (("standard", False), ("test", True)):
         impact = ["scene=impact", f"fidelity={fidelity}"]
-        steps = [estimate(compose_config(impact + extra))["steps"] for extra in ([], bulk)]
+        steps = [estimate(compose_config(impact + extra))["steps"]
+                 for extra in (longitudinal, [])]
         assert (steps[1] < 0.9 * steps[0]) == changes, (fidelity, steps)

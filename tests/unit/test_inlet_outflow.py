@@ -98,6 +98,30 @@ def test_outflow_books_every_particle_that_leaves(material):
     assert np.all((p.x >= box.lo) & (p.x <= box.hi))
 
 
+def test_the_jet_leaves_at_the_side_edge_and_other_materials_stay(material):
+    """Two materials drift in +x past a side edge at 6 spacings: only the jet material
+    (0) leaves there, booked as past the edge; the other stays while inside the box."""
+    water = material("water")
+    x = lattice([0.0, 0.0], [10 * DX, 10 * DX], DX)
+    v = np.zeros_like(x)
+    v[:, 0] = 200.0
+    pt = Particles.create(x, v, 1000.0 * DX**2, 1000.0, 0)
+    pt.mat[x[:, 1] > 5 * DX] = 1
+    solver = Solver(pt, [water, water], DX, Numerics())
+    box = Outflow([-DX, -DX], [40 * DX, 11 * DX], ["jet", "other"], side_edge=6 * DX,
+                  jet_materials=[0])
+    m0 = pt.mass.sum()
+    for _ in range(60):
+        solver.step()
+        box.apply(solver)
+    p = solver.particles
+    assert not np.any((p.mat == 0) & (np.abs(p.x[:, 0]) > 6 * DX))
+    assert np.any((p.mat == 1) & (p.x[:, 0] > 6 * DX))
+    assert box.count_past_side_edge == box.count_out["jet"] > 0
+    assert box.count_out["other"] == 0
+    assert abs(box.mass_out["jet"] + p.mass.sum() - m0) <= 1e-12 * m0
+
+
 def _components(cells):
     """Connected groups (4-neighbour) of a set of integer 2D cells."""
     left, groups = set(cells), []

@@ -168,10 +168,10 @@ def test_time_step_floor_stops_run(material):
 def test_a_solid_that_resolves_no_strain_can_signal_at_its_bulk_speed(material, options,
                                                                        grain_cells, bulk):
     """Water at rest around a square alumina grain: the first step is CFL-limited by the
-    grain. With sph.strain_free_speed = bulk it is at the grain's bulk speed where its
-    velocity gradient is zero by construction (one particle, and with the gradient
-    correction a grain whose particles do not span M: 2 x 2, not 3 x 3), and at its
-    longitudinal speed where the grain resolves strain; the default is longitudinal."""
+    grain. With sph.strain_free_speed = bulk, the default, it is at the grain's bulk speed
+    where its velocity gradient is zero by construction (one particle, and with the
+    gradient correction a grain whose particles do not span M: 2 x 2, not 3 x 3), and at
+    its longitudinal speed where the grain resolves strain or the option says so."""
     mats = [material("water"), material("abrasive")]
     x = lattice([0.0, 0.0], [9 * DX, 9 * DX], DX)
     middle = 4.5 * DX if grain_cells % 2 else 5.0 * DX   # a lattice site or between four
@@ -182,7 +182,7 @@ def test_a_solid_that_resolves_no_strain_can_signal_at_its_bulk_speed(material, 
              Particles.create(x[centre], np.zeros((grain_cells**2, 2)),
                               mats[1].density * DX**2, mats[1].density, 1)]
     solver = Solver(Particles.concatenate(parts), mats, DX,
-                    Numerics(**{"strain_free_speed": "bulk", **options}))
+                    Numerics(**options))
     dt = solver.step()
     c_long = mats[1].longitudinal_speed
     c_bulk = np.sqrt(c_long**2 - 4.0 * mats[1].row[P.SHEAR] / (3.0 * mats[1].density))

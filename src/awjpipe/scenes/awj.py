@@ -6,7 +6,7 @@ Geometry (the last axis points up; the top surface is at height 0):
   its bottom and side faces clamped by `wall_layers` of fixed ZrO2 particles, top free;
 - jet inlet (scenes/inlet.py) `scene.standoff` upstream of the impact point at the
   origin; outflow (scenes/outflow.py) at a box `outflow_margin` spacings beyond the
-  block and above the inlet.
+  block and above the inlet, and for water and abrasive at the block's sides.
 The simulated duration is `fidelity.duration`: the paper's 7-28 ms are millions of
 steps, so it is explicit configuration, recorded in run.json, and the scaling
 stage maps it to experiment time. Snapshots are taken at `scene.snapshots`
@@ -148,7 +148,8 @@ def run(cfg, outdir):
     top = float(inlet.centre[-1] + np.abs(inlet.cross_section[:, -1]).max()) + margin
     bottom = -s["block_depth"] - s["wall_layers"] * dx - margin
     outflow = Outflow([-half] * (dim - 1) + [bottom], [half] * (dim - 1) + [top],
-                      [m.name for m in mats])
+                      [m.name for m in mats], side_edge=0.5 * s["block_width"],
+                      jet_materials=[WATER, ABRASIVE])
     solver = make_solver(cfg, coating, mats, dx, outdir)
     coating_mass0 = float(coating.mass[coating.mat == COATING].sum())
     coating_x0 = coating.x.copy()   # coating pids are 0..n-1, in this order
@@ -247,7 +248,8 @@ def run_report(s, solver, inlet, outflow, coating_mass0, penetration, wall, cfg_
         "count_in": dict(inlet.count_in), "count_out": dict(outflow.count_out),
         "inlet_skipped_against_back_pressure": inlet.skipped,
         "lead_abrasive_id": inlet.lead_id,
-        "removed_by_reason": {"outflow": sum(outflow.count_out.values())},
+        "removed_by_reason": {"outflow": sum(outflow.count_out.values()),
+                              "of_which_jet_past_the_block_side": outflow.count_past_side_edge},
         "outflow_history": {"columns": ["time_s"] + [f"{n}_kg" for n in outflow.names],
                             "rows": outflow.history},
         "energy_J": {"kinetic": kinetic, "internal": internal, "inflow": inlet.energy_in,

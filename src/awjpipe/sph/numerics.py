@@ -24,7 +24,7 @@ class Numerics:
     gradient_correction: bool = False  # corrected kernel gradient in the solids' pair terms
     hourglass: float = 0.0           # damping of the velocity the solids' gradient misses
     threads: int = 0                 # 0 = one below solver.SERIAL_BELOW particles, else all
-    strain_free_speed: str = "longitudinal"  # CFL speed of solids with L = 0 by construction
+    strain_free_speed: str = "bulk"  # CFL speed of solids with L = 0 by construction
 
 
 def numerics_from_config(cfg, prefix="sph") -> Numerics:
