@@ -2,10 +2,13 @@
 machine, where wall times are not.
 
 For each size and dimension, the elastic ZrO2 block of benchmarks/throughput.py runs
-under `valgrind --tool=callgrind` twice, for k and 2k steps after one untimed step, on
-one thread. The difference of the two totals is k steps' instructions: the start-up
-(Python, numba's cache load, the first step) cancels. Reports instructions per step
-and per particle-step, and the exponent of instructions per step against N.
+under `valgrind --tool=callgrind`, on one thread: one untimed step, then k steps and 2k
+steps, each interval cut out by `callgrind_control` from inside the run (zero the
+counters before the k steps, dump after them, dump again after the 2k). The difference
+of the two dumps is k steps' instructions, counted in one process: the start-up
+(Python, numba's cache load, a compile, the first step) is in neither dump, and the
+cost of the two control calls cancels. Reports instructions per step and per
+particle-step, and the exponent of instructions per step against N.
 
     python benchmarks/callgrind_step.py [--sizes 1e3 1e4 1e5] [--dims 2 3] [--steps 10]
 
@@ -32,8 +35,15 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 
 
-def one(dim, size, steps):
-    """Run inside valgrind: a block of `size` particles, one step, then `steps` steps."""
+def control(flag):
+    """callgrind_control on this process: -z zeroes the counters, -d dumps them."""
+    subprocess.run(["callgrind_control", flag, str(os.getpid())], check=True,
+                   capture_output=True, timeout=120)
+
+
+def one(dim, size, steps, counted):
+    """A block of `size` particles: one step, then `steps` and 2 x `steps` steps, each
+    interval dumped when `counted` (the run inside valgrind)."""
     sys.path.insert(0, str(REPO / "benchmarks"))
     from throughput import DX, elastic_block
 
@@ -41,29 +51,39 @@ def one(dim, size, steps):
     from awjpipe.sph.solver import Solver
     pt, mats = elastic_block(dim, size)
     solver = Solver(pt, mats, DX, Numerics(threads=1))
-    for _ in range(1 + steps):
-        solver.step()
+    solver.step()
+    if counted:
+        control("-z")
+    for k in (steps, 2 * steps):
+        for _ in range(k):
+            solver.step()
+        if counted:
+            control("-d")
     print(f"particles {solver.particles.n}")
 
 
-# one thread, generic code, and a fixed hash seed so the start-up is the same in both runs
+# one thread, generic code, and a fixed hash seed
 ENV = {**os.environ, "NUMBA_NUM_THREADS": "1", "NUMBA_CPU_NAME": "generic", "PYTHONHASHSEED": "0"}
 
 
-def instructions(dim, size, steps):
-    """(total instructions, particles) of one run under callgrind."""
+def instructions_per_step(dim, size, steps):
+    """(instructions per step, particles) from the two dumps of one run under callgrind."""
     one_run = [sys.executable, __file__, "--one", str(dim), str(int(size)), str(steps)]
-    subprocess.run(one_run, check=True, capture_output=True, env=ENV)   # fills the cache
+    subprocess.run([*one_run, "0"], check=True, capture_output=True, env=ENV)  # fills the cache
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         proc = subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", *one_run],
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", *one_run, "1"],
             capture_output=True, text=True, env=ENV)
         if proc.returncode:
             raise RuntimeError(proc.stderr[-3000:])
-        total = int(re.search(r"^(?:summary|totals): (\d+)", out.read_text(), re.M).group(1))
+        short, long = (int(re.search(r"^summary: (\d+)", Path(f"{out}.{part}").read_text(),
+                                     re.M).group(1)) for part in (1, 2))
         particles = int(re.search(r"particles (\d+)", proc.stdout).group(1))
-    return total, particles
+    if long <= short:
+        raise RuntimeError(f"{dim}D n={particles}: {2 * steps} steps counted {long} "
+                           f"instructions, {steps} steps {short}")
+    return (long - short) / steps, particles
 
 
 def main():
@@ -71,22 +91,16 @@ def main():
     ap.add_argument("--sizes", type=float, nargs="+", default=[1e3, 1e4, 1e5])
     ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
     ap.add_argument("--steps", type=int, default=10)
-    ap.add_argument("--one", type=int, nargs=3, help=argparse.SUPPRESS)
+    ap.add_argument("--one", type=int, nargs=4, help=argparse.SUPPRESS)
     ap.add_argument("--out", type=Path, default=REPO / "results/benchmarks/callgrind_step.json")
     args = ap.parse_args()
     if args.one:
-        one(*args.one)
+        one(*args.one[:3], counted=bool(args.one[3]))
         return 0
     rows = []
     for dim in args.dims:
         for size in args.sizes:
-            short, n = instructions(dim, size, args.steps)
-            long, _ = instructions(dim, size, 2 * args.steps)
-            if long <= short:
-                raise RuntimeError(f"{dim}D n={n}: {2 * args.steps} steps counted {long} "
-                                   f"instructions, {args.steps} steps {short}: the start-up "
-                                   "differed between the runs (a compile inside valgrind?)")
-            per_step = (long - short) / args.steps
+            per_step, n = instructions_per_step(dim, size, args.steps)
             rows.append({"dim": dim, "particles": n, "instructions_per_step": per_step,
                          "instructions_per_particle_step": per_step / n})
             print(f"{dim}D n={n:>7d} instructions/step={per_step:.4g} "

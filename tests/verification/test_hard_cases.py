@@ -115,8 +115,9 @@ def test_water_only_jet_erodes_no_more_than_with_abrasive(hard_run, model):
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
     "measured: with the plain model the water-only jet damages MORE coating than the 1 % "
-    "jet (damage-weighted mass 9.98e-5 vs 9.25e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / "
-    "1.45e-4 at draft, seeds 1 / 2): that damage is the numerics' (slip scene)"))
+    "jet (damage-weighted mass 9.98e-5 vs 9.37e-5 kg/m at test fidelity; 1.47e-4 vs 1.39e-4 / "
+    "1.45e-4 at draft, seeds 1 / 2, before the jet left at the block's sides): that damage "
+    "is the numerics' (slip scene)"))
 def test_plain_water_only_jet_damages_less_than_with_abrasive(hard_run):
     water = hard_run("water_only", "plain")[1]
     abrasive = hard_run("normal_300", "plain")[1]
