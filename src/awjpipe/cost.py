@@ -7,8 +7,9 @@ its resolved config and the throughput measured on the AWJ runs (docs/performanc
   patch, (12 g + 2 n_w)(5 g + n_w) for g spacings across the grain, plus the grain,
   pi g^2 / 4, and its carrier, the band w (1/2 + w) g^2 behind it (w = carrier_width);
 - steps: the simulated time over the CFL step cfl h / (c + v), c the fastest material's
-  longitudinal sound speed at rest (with sph.strain_free_speed = bulk, the bulk speed of
-  grains too small to resolve strain) and v the jet's speed (sph/time_step.py);
+  longitudinal sound speed at rest (with sph.strain_free_speed = bulk, the default, the
+  bulk speed of grains too small to resolve strain) and v the jet's speed
+  (sph/time_step.py);
 - wall time: particles x steps / the measured particle-steps per second of the
   dimension, divided on 2 or more threads by the measured 1->2 thread speed-up (0.76 in
   2D, where the second thread loses, and 1.26 in 3D; nothing past two was measured);

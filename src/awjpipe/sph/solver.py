@@ -2,11 +2,11 @@
 
 Second-order explicit midpoint (predictor-corrector) scheme: rates at the start of
 the step give a half-step predictor, rates at the half step give the full step.
-The step is the smaller of the CFL limit cfl h / (c_i + |v_i|), with each
-material's own sound speed (longitudinal for solids; with sph.strain_free_speed = bulk,
-bulk for a solid whose velocity gradient is zero by construction: time_step.py), and the
-acceleration limit cfl_a sqrt(h / |a_i|) (Monaghan 1992). History variables (damage,
-plastic strain, bulking) are committed once per step, at the corrector.
+The step is the smaller of the CFL limit cfl h / (c_i + |v_i|), with each material's
+own sound speed (longitudinal for solids; by default, sph.strain_free_speed = bulk, the
+bulk speed for a solid whose velocity gradient is zero by construction: time_step.py),
+and the acceleration limit cfl_a sqrt(h / |a_i|) (Monaghan 1992). History variables
+(damage, plastic strain, bulking) are committed once per step, at the corrector.
 
 Guards: a step below the floor, two particles closer than `pair_distance_floor`
 spacings (interpenetration, which precedes the NaN of an unstable run and can

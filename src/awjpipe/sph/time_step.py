@@ -3,9 +3,10 @@ acceleration limit cfl_a sqrt(h / |a_i|) over non-kinematic particles (Monaghan,
 Rev. Astron. Astrophys. 30, 1992).
 
 c_i is each material's own sound speed: longitudinal, sqrt(c_b^2 + 4 G / (3 rho)), for a
-solid, and with sph.strain_free_speed = bulk the bulk speed c_b for a solid whose
-velocity gradient L is zero by construction, so that its deviatoric stress cannot
-change: no shear wave crosses it, and only its EOS stiffness answers its neighbours.
+solid, and with sph.strain_free_speed = bulk (the default) the bulk speed c_b for a
+solid whose velocity gradient L is zero by construction, so that its deviatoric stress
+cannot change: no shear wave crosses it, and only its EOS stiffness answers its
+neighbours.
 L is zero by construction for a solid particle with no particle of its own material in
 its support (a one-particle grain, a fragment: equations.py takes L from pairs of one
 material), and with sph.gradient_correction wherever its own particles do not span M_i
