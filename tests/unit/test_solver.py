@@ -118,6 +118,28 @@ def test_threads_zero_runs_small_sets_on_one_thread(material):
         numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
 
 
+def test_a_step_and_its_energy_sums_call_no_blas(material, monkeypatch):
+    """np.dot over more than 10 000 particles wakes OpenBLAS's threads, which then spin on
+    the cores numba's workers need (docs/performance.md, "The second thread"): the step
+    and the energy sums the AWJ scene takes every step must reduce without BLAS."""
+    pt, mats = closed_system(material)
+    expected_kinetic = 0.5 * sum(m * float(v @ v) for m, v in zip(pt.mass, pt.v))
+    solver = Solver(pt, mats, DX, Numerics())
+    assert solver.kinetic_energy() == pytest.approx(expected_kinetic, rel=1e-13)
+
+    def blas(*args, **kwargs):
+        raise AssertionError("a BLAS call in the step")
+
+    for name in ("dot", "vdot", "inner", "matmul", "einsum", "tensordot"):
+        monkeypatch.setattr(np, name, blas)
+    for _ in range(3):
+        solver.step()
+    solver.kinetic_energy()
+    solver.internal_energy()
+    monkeypatch.undo()
+    assert solver.viscous_dissipation > 0.0
+
+
 class _Poisoned(Solver):
     """A solver whose corrector acceleration turns NaN for particle 7 at step 5."""
 

@@ -40,6 +40,13 @@ from awjpipe.sph.time_step import mark_strain_free, time_step
 SERIAL_BELOW = 4000
 
 
+def mass_weighted_sum(mass, values):
+    """sum_i m_i values_i, without BLAS: np.dot above 10 000 particles wakes OpenBLAS's
+    threads, which spin after the call on the cores numba's workers need (a 2-thread
+    step of 2e4 particles took 1.8 times as long, docs/performance.md)."""
+    return float(np.sum(mass * values))
+
+
 class SimulationError(RuntimeError):
     """The run cannot continue (time step at its floor, NaN or Inf)."""
 
@@ -216,8 +223,8 @@ class Solver:
         self._advance(start, 0.5 * dt, commit=False)
         self.rates()
         self._advance(start, dt, commit=True)
-        self.viscous_dissipation += dt * float(np.dot(pt.mass, self.de_visc))
-        self.artificial_stress_work += dt * float(np.dot(pt.mass, self.de_art))
+        self.viscous_dissipation += dt * mass_weighted_sum(pt.mass, self.de_visc)
+        self.artificial_stress_work += dt * mass_weighted_sum(pt.mass, self.de_art)
         bad, field = first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p, pt.s)
         if bad >= 0:
             self._fail(start, f"{FIELDS_CHECKED[field]} is not finite", pt.pid[bad],
@@ -273,11 +280,11 @@ class Solver:
     # energy bookkeeping [J] (J/m per unit depth in 2D)
     def kinetic_energy(self):
         pt = self.particles
-        return 0.5 * float(np.dot(pt.mass, (pt.v**2).sum(axis=1)))
+        return 0.5 * mass_weighted_sum(pt.mass, (pt.v**2).sum(axis=1))
 
     def internal_energy(self):
         pt = self.particles
-        return float(np.dot(pt.mass, pt.e))
+        return mass_weighted_sum(pt.mass, pt.e)
 
     def strain_energy(self):
         """Elastic energy stored in solids: V (s:s/(4G) + p^2/(2K))."""
