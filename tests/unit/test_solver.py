@@ -120,8 +120,9 @@ def test_threads_zero_runs_small_sets_on_one_thread(material):
 
 def test_a_step_and_its_energy_sums_call_no_blas(material, monkeypatch):
     """np.dot over more than 10 000 particles wakes OpenBLAS's threads, which then spin on
-    the cores numba's workers need (docs/performance.md, "The second thread"): the step
-    and the energy sums the AWJ scene takes every step must reduce without BLAS."""
+    the cores numba's workers need (docs/performance.md, "The second thread and NumPy's
+    BLAS"): the step and the energy sums the AWJ scene takes every step must reduce
+    without BLAS."""
     pt, mats = closed_system(material)
     expected_kinetic = 0.5 * sum(m * float(v @ v) for m, v in zip(pt.mass, pt.v))
     solver = Solver(pt, mats, DX, Numerics())
