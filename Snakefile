@@ -5,6 +5,7 @@
 #   snakemake all --cores 2 --config fidelity=draft # fast look
 #   snakemake all --report results/report.html      # the figure report
 #   snakemake speed_vs_error --cores 2              # speed against error (conf/study)
+#   snakemake benchmarks --cores 2                  # the benchmarks (about 30 min)
 #   snakemake all --workflow-profile workflow/profiles/slurm   # on a SLURM cluster
 
 from snakemake.utils import validate
@@ -35,6 +36,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/two_scale.smk"
+include: "workflow/rules/benchmarks.smk"
 
 # On a cluster these run where snakemake runs, not as jobs: targets, config files, and
 # the stages that read small tables and take seconds (a queued job costs more than they
@@ -44,7 +46,8 @@ localrules: all, sph_3d, speed_vs_error, setup, impact_setup, study_setup, scale
     profiles_in_time, depth_vs_vz, erosion_rate_vs_angle, verification_summary,
     impact_library_figure, impact_table, two_scale_scale, two_scale_erosion_fit,
     two_scale_summary, study_table, study_figure, study_convergence_figure,
-    study_two_scale_table, study_two_scale_summary, study_two_scale_figure
+    study_two_scale_table, study_two_scale_summary, study_two_scale_figure, benchmarks,
+    benchmark_table, benchmark_figure
 
 wildcard_constraints:
     run="[0-9a-f]{12}",

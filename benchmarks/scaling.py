@@ -90,7 +90,9 @@ def main():
         print(f"{dim}D: time per step ~ N^{fits[f'{dim}d']:.3f} (sizes >= 1e4)", flush=True)
         rows += dim_rows
     from awjpipe.io.atomic import write_json
+    from provenance import measured_on
     write_json(Path(args.out), {"rows": rows, "exponent_from_1e4": fits,
+                                "measured_on": measured_on(),
                                 "threads": args.threads, "numerics": "default"})
     return 0
 

@@ -108,7 +108,9 @@ def main():
     from pathlib import Path
 
     from awjpipe.io.atomic import write_json
+    from provenance import measured_on
     write_json(Path(args.out), {"compile_or_cache_load_s": compile_s, "rows": rows,
+                                "measured_on": measured_on(),
                                 "numba_threads_available": numba.config.NUMBA_NUM_THREADS,
                                 "numerics": options or "default",
                                 "note": "medians of --repeats timed blocks"})

@@ -157,7 +157,7 @@ def main():
     ap.add_argument("--out", type=Path, default=REPO / "results/benchmarks/vs_pysph.json")
     args = ap.parse_args()
     pysph = ensure_pysph(args.venv.resolve())
-    work = REPO / "results/benchmarks/vs_pysph"
+    work = args.out.resolve().parent / "vs_pysph"
     work.mkdir(parents=True, exist_ok=True)
     sides = {"rings": (("pysph", pysph, PYSPH_DRIVER, "rings"),
                        ("awjpipe", sys.executable, AWJPIPE_DRIVER, "rings")),
@@ -193,8 +193,11 @@ def main():
                   f"awjpipe/PySPH {med['awjpipe'] / med['pysph']:.2f}")
     print("first run (compile, or load from cache), s: "
           + ", ".join(f"{k} {v:.1f}" for k, v in compile_s.items()))
-    args.out.write_text(json.dumps({"rows": rows, "summary": summary, "compile_s": compile_s,
-                                    "steps": args.steps, "repeats": args.repeats}, indent=1))
+    from awjpipe.io.atomic import write_json
+    from provenance import measured_on
+    write_json(args.out, {"rows": rows, "summary": summary, "compile_s": compile_s,
+                          "steps": args.steps, "repeats": args.repeats,
+                          "measured_on": measured_on()})
     return 0
 
 

@@ -66,6 +66,19 @@ def sacct(since):
     return {job: (state.split()[0], comment) for job, state, comment in rows}
 
 
+def sacct_once_listed(since, job_ids, wait_s=60.0):
+    """sacct(since) once it lists every job of `job_ids` as ended: the accounting can
+    lag a job's end by seconds (an array task missing from sacct after submitit had
+    its result, 2026-12-17)."""
+    deadline = time.time() + wait_s
+    while True:
+        jobs = sacct(since)
+        ended = all(j in jobs and jobs[j][0] not in ("PENDING", "RUNNING") for j in job_ids)
+        if ended or time.time() > deadline:
+            return jobs
+        time.sleep(1.0)
+
+
 def files(root):
     """{relative path: (mtime_ns, sha256)} under `root`, logs left out."""
     root = Path(root)
@@ -173,5 +186,5 @@ def test_a_hydra_sweep_runs_as_slurm_jobs_through_submitit(tmp_path):
     assert (metrics["scene.strain_rate=10000.0"]["metrics"]
             == json.loads((local / "metrics.json").read_text())["metrics"])
     job_ids = {p.name for p in (sweep / ".submitit").iterdir() if p.is_dir() and "_" in p.name}
-    jobs = sacct(since)
+    jobs = sacct_once_listed(since, job_ids)
     assert len(job_ids) == 2 and all(jobs[j][0] == "COMPLETED" for j in job_ids), (job_ids, jobs)

@@ -22,4 +22,8 @@ properties:
   study:
     type: string
     pattern: "\\.yaml$"
-required: [fidelity, seeds, verification, out, study]
+  benchmarks:
+    type: string
+    enum: [full, quick]
+    description: the sizes of `snakemake benchmarks` (quick skips PySPH)
+required: [fidelity, seeds, verification, out, study, benchmarks]
