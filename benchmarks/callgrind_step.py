@@ -62,8 +62,11 @@ def one(dim, size, steps, counted):
     print(f"particles {solver.particles.n}")
 
 
-# one thread, generic code, and a fixed hash seed
-ENV = {**os.environ, "NUMBA_NUM_THREADS": "1", "NUMBA_CPU_NAME": "generic", "PYTHONHASHSEED": "0"}
+# one thread, generic code, a fixed hash seed, and no OpenBLAS threads: callgrind counts
+# every thread, and OpenBLAS's spin after a BLAS call of over 10 000 elements (see
+# docs/performance.md, "The second thread and NumPy's BLAS")
+ENV = {**os.environ, "NUMBA_NUM_THREADS": "1", "NUMBA_CPU_NAME": "generic", "PYTHONHASHSEED": "0",
+       "OPENBLAS_NUM_THREADS": "1"}
 
 
 def instructions_per_step(dim, size, steps):

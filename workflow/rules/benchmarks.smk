@@ -1,4 +1,4 @@
-# The benchmarks, outside `all` (they take the whole machine for about half an hour):
+# The benchmarks, outside `all` (they take the whole machine for about 11 min on 2 cores):
 #   snakemake benchmarks --cores 2                         # then add `--report FILE`
 #   snakemake benchmarks --cores 2 --config benchmarks=quick   # a minute, no PySPH
 # Each benchmark takes every core it is given, so none runs beside another job; each
@@ -33,7 +33,7 @@ rule benchmark_run:
         name="throughput|scaling",
     params:
         args=lambda wildcards: BENCH_ARGS[wildcards.name],
-    threads: workflow.cores
+    threads: lambda wildcards: workflow.cores
     log:
         f"{BENCH}/logs/{{name}}.log",
     conda:
@@ -48,7 +48,7 @@ rule benchmark_vs_pysph:
         + ["benchmarks/vs_pysph.py", "benchmarks/provenance.py"],
     output:
         f"{BENCH}/vs_pysph.json",
-    threads: workflow.cores
+    threads: lambda wildcards: workflow.cores
     log:
         f"{BENCH}/logs/vs_pysph.log",
     conda:

@@ -61,7 +61,9 @@ def _pysph_panel(ax, data):
     for xi, r in zip(x, rows):
         ax.text(xi + 0.2, r["awjpipe"], f"{r['ratio']:.2f}x", ha="center", va="bottom",
                 fontsize=7)
-    ax.set_xticks(x, [f"{r['pair']}\n{r['threads']} thr" for r in rows], fontsize=7)
+    # the impact pair is PySPH's impact example beside the AWJ scene: not the same physics
+    names = {"rings": "rings", "impact": "impact / AWJ\n(other physics)"}
+    ax.set_xticks(x, [f"{names[r['pair']]}\n{r['threads']} thr" for r in rows], fontsize=7)
     ax.set_ylabel("particle right-hand sides per s")
     ax.set_title(f"Beside PySPH (medians of {data['repeats']}; "
                  f"target {targets.RINGS_VS_PYSPH_2_THREADS:g}x on rings, 2 thr)", fontsize=9)
