@@ -32,7 +32,8 @@ def _read(path):
     return json.loads(Path(path).read_text())
 
 
-def _where_measured(data):
+def where_measured(data):
+    """'<date> UTC, <CPU> (<LLVM's name>), <n> CPUs, commit <describe>' of a benchmark."""
     m = data.get("measured_on", {})
     return f"{m.get('date_utc', '?')} UTC, {m.get('cpu', '?')} ({m.get('llvm_cpu', '?')}), " \
            f"{m.get('logical_cpus', '?')} CPUs, commit {m.get('commit', '?')}"
@@ -58,14 +59,18 @@ def pysph_rows(data):
     return rows
 
 
-def thread_rows(data):
+def thread_pairs(data):
+    """[(dim, particles, particle-RHS/s on 1 thread, on 2)] of throughput.py's JSON, for
+    each problem it ran on both."""
     by = {(r["dim"], r["particles"], r["threads"]): r["particle_rhs_per_s"]
           for r in data["rows"]}
+    return [(dim, n, by[(dim, n, 1)], two) for (dim, n, threads), two in sorted(by.items())
+            if threads == 2 and (dim, n, 1) in by]
+
+
+def thread_rows(data):
     rows = []
-    for dim, n, threads in sorted(by):
-        if threads != 2 or (dim, n, 1) not in by:
-            continue
-        one, two = by[(dim, n, 1)], by[(dim, n, 2)]
+    for dim, n, one, two in thread_pairs(data):
         judged = n >= NEAREST_LATTICE * SECOND_THREAD_FROM
         rows.append({
             "benchmark": "throughput", "quantity": "2 threads over 1",
@@ -124,7 +129,7 @@ def benchmark_table_stage(throughput_json, scaling_json, vs_pysph_json, csv_path
                          "verdict": "not judged: PySPH was not run (benchmarks=quick)"})
             continue
         data = _read(path)
-        rows += [{**row, "measured_on": _where_measured(data)} for row in make(data)]
+        rows += [{**row, "measured_on": where_measured(data)} for row in make(data)]
     table = pd.DataFrame(rows, columns=COLUMNS)
     with atomic_path(csv_path) as tmp:
         table.to_csv(tmp, index=False, float_format="%.4g")

@@ -32,16 +32,14 @@ def _scaling_panel(ax, data):
 
 
 def _threads_panel(ax, data):
-    by = {(r["dim"], r["particles"], r["threads"]): r["particle_rhs_per_s"]
-          for r in data["rows"]}
-    pairs = [(d, n) for d, n, t in sorted(by) if t == 2 and (d, n, 1) in by]
-    ratio = [by[(d, n, 2)] / by[(d, n, 1)] for d, n in pairs]
+    pairs = targets.thread_pairs(data)
+    ratio = [two / one for _, _, one, two in pairs]
     ax.bar(range(len(pairs)), ratio, 0.6, color="C0")
     ax.set_xlim(-0.7, max(len(pairs), 2) - 0.3)
     ax.axhline(targets.SECOND_THREAD, color="C3", ls="--",
                label=f"target {targets.SECOND_THREAD:g} from {targets.SECOND_THREAD_FROM:.0e}")
     ax.axhline(2.0, color="0.5", ls=":", label="ideal 2")
-    ax.set_xticks(range(len(pairs)), [f"{d}D\n{n}" for d, n in pairs], fontsize=7)
+    ax.set_xticks(range(len(pairs)), [f"{d}D\n{n}" for d, n, _, _ in pairs], fontsize=7)
     ax.set_ylabel("particle-RHS/s, 2 threads over 1")
     ax.set_ylim(0, 2.3)
     ax.set_title("The second thread (median of repeats)", fontsize=9)
@@ -79,7 +77,5 @@ def benchmarks(data, out):
     _scaling_panel(axes[0], scaling)
     _threads_panel(axes[1], throughput)
     _pysph_panel(axes[2], pysph)
-    m = throughput.get("measured_on", {})
-    fig.suptitle(f"Benchmarks, {m.get('date_utc', '?')} UTC, {m.get('cpu', '?')}, "
-                 f"{m.get('logical_cpus', '?')} CPUs, commit {m.get('commit', '?')}", fontsize=9)
+    fig.suptitle(f"Benchmarks, {targets.where_measured(throughput)}", fontsize=9)
     save(fig, out)
