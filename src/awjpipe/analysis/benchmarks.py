@@ -117,19 +117,21 @@ def scaling_rows(data):
     return rows
 
 
+def _rows(path, make):
+    data = _read(path)
+    return [{**row, "measured_on": where_measured(data)} for row in make(data)]
+
+
+PYSPH_NOT_RUN = {"benchmark": "vs_pysph", "quantity": "awjpipe / PySPH per right-hand side",
+                 "where": "rings, 2 threads", "value": math.nan,
+                 "target": f">= {RINGS_VS_PYSPH_2_THREADS:g}",
+                 "verdict": "not judged: PySPH was not run (benchmarks=quick)"}
+
+
 def benchmark_table_stage(throughput_json, scaling_json, vs_pysph_json, csv_path):
     """benchmarks.csv from the benchmarks' JSON; `vs_pysph_json` may be None (not run)."""
-    rows = []
-    for path, make in ((vs_pysph_json, pysph_rows), (throughput_json, thread_rows),
-                       (scaling_json, scaling_rows)):
-        if path is None:
-            rows.append({"benchmark": "vs_pysph", "quantity": "awjpipe / PySPH per "
-                         "right-hand side", "where": "rings, 2 threads", "value": math.nan,
-                         "target": f">= {RINGS_VS_PYSPH_2_THREADS:g}",
-                         "verdict": "not judged: PySPH was not run (benchmarks=quick)"})
-            continue
-        data = _read(path)
-        rows += [{**row, "measured_on": where_measured(data)} for row in make(data)]
+    rows = (_rows(vs_pysph_json, pysph_rows) if vs_pysph_json is not None else [PYSPH_NOT_RUN])
+    rows += _rows(throughput_json, thread_rows) + _rows(scaling_json, scaling_rows)
     table = pd.DataFrame(rows, columns=COLUMNS)
     with atomic_path(csv_path) as tmp:
         table.to_csv(tmp, index=False, float_format="%.4g")
