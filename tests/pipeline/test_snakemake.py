@@ -190,7 +190,8 @@ def test_default_dry_run_lists_every_target(tmp_path):
 def test_a_misspelt_or_out_of_range_config_is_refused():
     for setting, message in (("fidelty=draft", "'fidelty' was unexpected"),
                              ("fidelity=bogus", "'bogus' is not one of"),
-                             ("seeds=1,x", "does not match")):
+                             ("seeds=1,x", "does not match"),
+                             ("benchmarks=fast", "'fast' is not one of")):
         proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "all", "--config",
                                setting], cwd=REPO, capture_output=True, text=True, timeout=120)
         assert proc.returncode != 0 and message in proc.stdout + proc.stderr, setting
