@@ -44,7 +44,7 @@ rule benchmark_run:
 
 rule benchmark_vs_pysph:
     input:
-        code=CORE_CODE + scene_code("rings") + AWJ_CODE
+        code=sorted(set(scene_code("rings") + AWJ_CODE))
         + ["benchmarks/vs_pysph.py", "benchmarks/provenance.py"],
     output:
         f"{BENCH}/vs_pysph.json",

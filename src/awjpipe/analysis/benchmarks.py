@@ -28,10 +28,6 @@ SCALING_SPAN = (1.0e4, 1.0e6)     # ... fitted over these sizes; and the memory 
 BYTES_PER_PARTICLE_2D = 1024.0    # B, peak resident memory over the particles, 2D
 
 
-def _read(path):
-    return json.loads(Path(path).read_text())
-
-
 def where_measured(data):
     """'<date> UTC, <CPU> (<LLVM's name>), <n> CPUs, commit <describe>' of a benchmark."""
     m = data.get("measured_on", {})
@@ -118,7 +114,7 @@ def scaling_rows(data):
 
 
 def _rows(path, make):
-    data = _read(path)
+    data = json.loads(Path(path).read_text())
     return [{**row, "measured_on": where_measured(data)} for row in make(data)]
 
 
