@@ -1,5 +1,9 @@
 """Shared fixtures: configs composed exactly as `awjpipe-run` composes them, and the
-test-fidelity DAG run once on this machine (the pipeline and cluster tests read it)."""
+test-fidelity DAG run once on this machine (the pipeline and cluster tests read it).
+
+The suite runs on every core through pytest-xdist (`-n auto --dist loadgroup` in
+pyproject.toml). Tests that share one of this suite's session- or module-scoped
+fixtures are put in one xdist group, so that one worker builds that fixture once."""
 
 import re
 import subprocess
@@ -28,6 +32,27 @@ def material():
             warnings.simplefilter("ignore", MaterialConsistencyWarning)
             return load_material(name, overrides)
     return load
+
+
+def shared_fixture_group(item):
+    """The xdist group of a test: the names of the suite's session-scoped fixtures it
+    uses, else its module if it uses one of the suite's module-scoped fixtures, else
+    None (any worker may take it)."""
+    ours = [(name, defs[-1].scope) for name, defs in item._fixtureinfo.name2fixturedefs.items()
+            if defs and defs[-1].baseid]   # pytest's and plugins' fixtures have no baseid
+    session = sorted(name for name, scope in ours if scope == "session")
+    if session:
+        return "+".join(session)
+    if any(scope == "module" for _, scope in ours):
+        return item.nodeid.split("::")[0]
+    return None
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        group = shared_fixture_group(item)
+        if group is not None:
+            item.add_marker(pytest.mark.xdist_group(group))
 
 
 def snakemake(*args, timeout=600):
