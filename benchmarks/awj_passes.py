@@ -71,7 +71,7 @@ def main():
     s, wall = solver_after(overrides)
     pt = s.particles
     state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat)
-    nb = Neighbours(s.nbr, s.nnb)
+    nb = Neighbours(s.nbr, s.nnb, s.stripes)
     grad = Gradients(s.minv, s.m_own, s.L, s.own_gradient, s.colour, s.fill)
     out = Rates(s.drho, s.acc, s.de, s.de_visc, s.de_art)
     opt = s.options

@@ -5,7 +5,8 @@ from collections import namedtuple
 
 # particle state the passes read; R is the artificial stress (artificial_stress.py)
 PairState = namedtuple("PairState", ["x", "v", "mass", "rho", "p", "c", "s", "R", "mat"])
-Neighbours = namedtuple("Neighbours", ["nbr", "nnb"])
+# stripes: neighbours.CellGrid.stripe_bounds, for the pair pass
+Neighbours = namedtuple("Neighbours", ["nbr", "nnb", "stripes"])
 # what the pre-pass (gradient_correction.solid_gradients) leaves for the pair pass
 Gradients = namedtuple("Gradients", ["minv", "m_own", "L", "own_gradient", "colour", "fill"])
 # the pair pass's outputs: density rate, acceleration, energy rate and its viscous and

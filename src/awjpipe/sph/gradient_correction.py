@@ -22,9 +22,13 @@ of one or two particles) they resolve no strain: L_i = 0, B_i = I.
 
 import math
 
-from awjpipe.jit import pjit, prange
+import numba
+import numpy as np
+
+from awjpipe.jit import njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.sph.kernels import SUPPORT, norm, shape_f
+from awjpipe.sph.neighbours import phase_members
 from awjpipe.sph.tensor import add_outer, invert_or_identity, set_identity, set_zero
 
 
@@ -38,72 +42,108 @@ def solid_gradients(state, nb, table, opt, grad):
     colour_i,m = sum_j V_j grad_i W_ij over neighbours j of material m [1/m] (it points into
     that solid near its surface), and for each solid grad.fill, the fraction of its kernel
     support that particles of its own material fill (on a 2D lattice with hdx 1.3: 0.99
-    inside, 0.61 on a flat surface, 0.38 at a square corner, 0.19 in a grain of 2 x 2)."""
+    inside, 0.61 on a flat surface, 0.38 at a square corner, 0.19 in a grain of 2 x 2).
+
+    Each pair is evaluated once, at its lower index, over the stripes in two phases as
+    in equations.pair_rates, so the sums do not depend on the thread count."""
     # arrays one by one into the parallel kernel (numba issues #5872, #7135: see
     # equations.pair_rates)
-    _gradient_loop(state.x, state.v, state.mass, state.rho, state.mat, nb.nbr, nb.nnb, table,
-                   opt.kid, opt.h, opt.correct, opt.with_colour, *grad)
+    _gradient_loop(state.x, state.v, state.mass, state.rho, state.mat, nb.nbr, nb.nnb,
+                   nb.stripes, table, opt.kid, opt.h, opt.correct, opt.with_colour, *grad,
+                   numba.get_num_threads())
 
 
 @pjit
-def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, table, kid, h, correct, with_colour,
-                   minv, m_own, L, own_gradient, colour, fill):   # the last six: fields.Gradients
+def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, correct, with_colour,
+                   minv, m_own, L, own_gradient, colour, fill,   # fields.Gradients
+                   groups):
     n, dim = x.shape
     inv_h = 1.0 / h
     f_norm = norm(kid, h, dim) * inv_h * inv_h
     radius = SUPPORT * h
     support = math.pi * radius**2 if dim == 2 else 4.0 / 3.0 * math.pi * radius**3
+    solid = np.empty(n, np.bool_)
+    vol = np.empty(n)
+    own = np.zeros(n)   # volume of a solid's own material in its support [m^3] (m^2 in 2D)
     for i in prange(n):
-        own = 0.0
+        solid[i] = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+        vol[i] = mass[i] / rho[i]
         for m in range(colour.shape[1]):
             for a in range(3):
                 colour[i, m, a] = 0.0
         set_zero(minv, i)
         set_zero(m_own, i)
         set_zero(L, i)
-        solid_i = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+    for phase in range(2):
+        members, starts = phase_members(stripes, phase, groups)
+        for g in prange(groups):
+            for t in range(starts[g], starts[g + 1]):
+                i = members[t]
+                takes_j = solid[i] or with_colour
+                for slot in range(nnb[i]):
+                    j = nbr[i, slot]
+                    if j < i:
+                        continue   # evaluated at j
+                    to_i = solid[j] and takes_j
+                    to_j = solid[i] and (solid[j] or with_colour)
+                    if not (to_i or to_j):
+                        continue
+                    same = mat[j] == mat[i]
+                    dx0 = x[i, 0] - x[j, 0]
+                    dx1 = x[i, 1] - x[j, 1]
+                    dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
+                    q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
+                    if with_colour and q < SUPPORT and same:
+                        own[i] += vol[j]   # both are solids of one material
+                        own[j] += vol[i]
+                    F = f_norm * shape_f(kid, q)
+                    if F == 0.0:
+                        continue
+                    dv0 = v[i, 0] - v[j, 0]
+                    dv1 = v[i, 1] - v[j, 1]
+                    dv2 = v[i, 2] - v[j, 2] if dim == 3 else 0.0
+                    if to_i:
+                        _add_side(i, mat[j], -vol[j] * F, 1.0, solid[i], same, correct,
+                                  with_colour, dx0, dx1, dx2, dv0, dv1, dv2, dim, minv, m_own,
+                                  L, colour)
+                    if to_j:
+                        _add_side(j, mat[i], -vol[i] * F, -1.0, solid[j], same, correct,
+                                  with_colour, dx0, dx1, dx2, dv0, dv1, dv2, dim, minv, m_own,
+                                  L, colour)
+    for i in prange(n):
         own_gradient[i] = False
-        if not (solid_i or with_colour):
+        if not (solid[i] or with_colour):
             set_identity(minv, i)
             continue
-        for k in range(nnb[i]):
-            j = nbr[i, k]
-            if table[mat[j], P.STRENGTH] == P.STRENGTH_NONE:
-                continue
-            same = mat[j] == mat[i]
-            dx0 = x[i, 0] - x[j, 0]
-            dx1 = x[i, 1] - x[j, 1]
-            dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
-            q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
-            if with_colour and q < SUPPORT and same:
-                own += mass[j] / rho[j]
-            g = -mass[j] / rho[j] * f_norm * shape_f(kid, q)
-            if g == 0.0:
-                continue
-            if with_colour:
-                colour[i, mat[j], 0] -= g * dx0
-                colour[i, mat[j], 1] -= g * dx1
-                colour[i, mat[j], 2] -= g * dx2
-            if not solid_i:
-                continue
-            if correct:
-                # M over every solid neighbour: where another body touches, it fills the support
-                add_outer(minv, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
-            if not same:
-                continue
-            if correct:
-                add_outer(m_own, i, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
-            add_outer(L, i, g, v[i, 0] - v[j, 0], v[i, 1] - v[j, 1],
-                      v[i, 2] - v[j, 2] if dim == 3 else 0.0, dx0, dx1, dx2, dim)
-        fill[i] = (own + mass[i] / rho[i]) / support if solid_i and with_colour else 0.0
-        own_gradient[i] = correct and solid_i and invert_or_identity(m_own, i, dim)
+        fill[i] = (own[i] + vol[i]) / support if solid[i] and with_colour else 0.0
+        own_gradient[i] = correct and solid[i] and invert_or_identity(m_own, i, dim)
         if own_gradient[i]:
             invert_or_identity(minv, i, dim)
         else:
             set_identity(minv, i)
-        if correct and solid_i:
+        if correct and solid[i]:
             for a in range(3):
                 r0, r1, r2 = L[i, a, 0], L[i, a, 1], L[i, a, 2]
                 for b in range(3):
                     L[i, a, b] = (r0 * minv[i, 0, b] + r1 * minv[i, 1, b]
                                   + r2 * minv[i, 2, b]) if own_gradient[i] else 0.0
+
+
+@njit(inline="always")
+def _add_side(a, m_other, g, sign, solid_a, same, correct, with_colour, dx0, dx1, dx2, dv0, dv1,
+              dv2, dim, minv, m_own, L, colour):
+    """One side's share of a pair: g = -V_other F; sign = +1 seen from i, -1 from j."""
+    if with_colour:
+        colour[a, m_other, 0] -= sign * g * dx0
+        colour[a, m_other, 1] -= sign * g * dx1
+        colour[a, m_other, 2] -= sign * g * dx2
+    if not solid_a:
+        return
+    if correct:
+        # M over every solid neighbour: where another body touches, it fills the support
+        add_outer(minv, a, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
+    if not same:
+        return
+    if correct:
+        add_outer(m_own, a, g, dx0, dx1, dx2, dx0, dx1, dx2, dim)
+    add_outer(L, a, g, dv0, dv1, dv2, dx0, dx1, dx2, dim)

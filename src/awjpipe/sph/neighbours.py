@@ -66,6 +66,13 @@ class CellGrid:
         self.dims = dims
         self.order, self.start = _bin_and_sort(x, self.origin, self.inv_cell, self.dims)
 
+    def stripe_bounds(self):
+        """Index bounds of the particles (sorted by `order`) in each layer of cells along
+        the slowest axis (y in 2D, z in 3D): a particle's neighbours of higher index lie
+        in its own stripe or the next one."""
+        per_stripe = int(self.dims[0] * (self.dims[1] if self.dims[2] > 1 else 1))
+        return np.ascontiguousarray(self.start[::per_stripe])
+
 
 @pjit
 def _fill_list(x, origin, inv_cell, dims, start, radius, nbr, nnb):
@@ -113,6 +120,30 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int):
         if overflow == 0:
             return nbr, nnb
         width = int(math.ceil(overflow * 1.25))
+
+
+@njit
+def phase_members(stripes, phase, groups):
+    """For a pass over each pair once, at its lower index, in two phases: the particles
+    of the stripes phase, phase + 2, ... (CellGrid.stripe_bounds; no two of them reach
+    the same particle), in index order, and where each of `groups` runs of them starts,
+    one run per thread, cut at stripe bounds into about equal particle counts."""
+    ids = np.arange(phase, len(stripes) - 1, 2)
+    ends = np.cumsum(stripes[ids + 1] - stripes[ids])   # members up to each stripe's end
+    total = ends[-1] if len(ends) else 0
+    members = np.empty(total, np.int64)
+    t = 0
+    for s in ids:
+        for i in range(stripes[s], stripes[s + 1]):
+            members[t] = i
+            t += 1
+    starts = np.empty(groups + 1, np.int64)
+    starts[0] = 0
+    for g in range(1, groups):
+        k = np.searchsorted(ends, total * g / groups)
+        starts[g] = ends[k] if k < len(ends) else total
+    starts[groups] = total
+    return members, starts
 
 
 @pjit

@@ -149,6 +149,7 @@ class Solver:
         grid = CellGrid(pt.x, self.radius)
         pt.permute(grid.order)
         self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width)
+        self.stripes = grid.stripe_bounds()
         self._width = self.nbr.shape[1]
         self._x_at_build = pt.x.copy()
 
@@ -180,7 +181,7 @@ class Solver:
         artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
                           self._work, self._vecs)
         state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat)
-        nb = Neighbours(self.nbr, self.nnb)
+        nb = Neighbours(self.nbr, self.nnb, self.stripes)
         grad = Gradients(self.minv, self.m_own, self.L, self.own_gradient, self.colour,
                          self.fill)
         opt = self.options
