@@ -106,7 +106,8 @@ def main():
     rows = {name: median_ms(call, args.repeats) for name, call in passes.items()}
     solid = int((s.table[pt.mat, P.STRENGTH] != P.STRENGTH_NONE).sum())
     print(f"{' '.join(overrides)}: {pt.n} particles ({solid} solid), "
-          f"mean neighbours {s.nnb.mean():.1f}; run {wall:.1f} s, {s.steps} steps")
+          f"mean neighbours {2 * s.nnb.mean():.1f} (twice the half list's); run {wall:.1f} s, "
+          f"{s.steps} steps")
     for name, ms in rows.items():
         print(f"  {name:38s} {ms:7.3f} ms (median of {args.repeats})")
     write_json(Path(args.out), {"overrides": overrides, "particles": pt.n, "solid": solid,

@@ -41,12 +41,13 @@ def elastic_block(dim, n_target):
 
 
 def pairs_in_support(solver):
+    """Ordered pairs (i, j) inside 2h: twice the pairs of the solver's half list."""
     p = solver.particles
     total = 0
     for i in range(p.n):
         d = p.x[solver.nbr[i, :solver.nnb[i]]] - p.x[i]
         total += int(((d**2).sum(axis=1) < (2.0 * solver.h) ** 2).sum())
-    return total
+    return 2 * total
 
 
 CORRECTED = {"gradient_correction": True, "hourglass": 1.0}   # conf/sph/corrected.yaml

@@ -29,6 +29,13 @@ def test_neighbour_list_equals_brute_force(dim, layout):
              for i in range(n) for j in nbr[i, :nnb[i]]}
     assert found == brute_force_pairs(x, radius)
     assert nbr.shape[1] >= nnb.max()
+    # the half list: each of those pairs once, at its lower (sorted) index
+    nbr, nnb = neighbour_list(xs, grid, radius, width=4, half=True)
+    listed = [(i, int(j)) for i in range(n) for j in nbr[i, :nnb[i]]]
+    assert all(j > i for i, j in listed)
+    assert len(listed) == len(found) // 2
+    assert {(int(grid.order[i]), int(grid.order[j])) for i, j in listed} | {
+        (int(grid.order[j]), int(grid.order[i])) for i, j in listed} == found
 
 
 def test_cell_order_sorts_by_cell():

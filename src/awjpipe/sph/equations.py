@@ -133,9 +133,7 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                 dvi = 0.0
                 dai = 0.0
                 for slot in range(nnb[i]):
-                    j = nbr[i, slot]
-                    if j < i:
-                        continue   # evaluated at j
+                    j = nbr[i, slot]   # j > i: the solver's half list
                     dx0 = xi0 - x[j, 0]
                     dx1 = xi1 - x[j, 1]
                     dx2 = xi2 - x[j, 2] if dim == 3 else 0.0

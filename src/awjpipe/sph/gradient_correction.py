@@ -81,9 +81,7 @@ def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, corre
                 i = members[t]
                 takes_j = solid[i] or with_colour
                 for slot in range(nnb[i]):
-                    j = nbr[i, slot]
-                    if j < i:
-                        continue   # evaluated at j
+                    j = nbr[i, slot]   # j > i: the solver's half list
                     to_i = solid[j] and takes_j
                     to_j = solid[i] and (solid[j] or with_colour)
                     if not (to_i or to_j):

@@ -5,7 +5,7 @@ sorted by linear cell index (x fastest). After the caller reorders its arrays by
 `order`, the three cells of a row (cx-1..cx+1 at fixed cy, cz) are one contiguous
 index range, so each particle scans 3 (2D) or 9 (3D) contiguous runs instead of 9
 or 27 cells. The list is a fixed-width table `nbr[i, :nnb[i]]` (self excluded),
-filled in parallel, one row per particle.
+filled in parallel, one row per particle; a half list holds each pair once.
 """
 
 import math
@@ -75,8 +75,9 @@ class CellGrid:
 
 
 @pjit
-def _fill_list(x, origin, inv_cell, dims, start, radius, nbr, nnb):
-    """Neighbour rows for particles already sorted by cell; returns overflow flag."""
+def _fill_list(x, origin, inv_cell, dims, start, radius, half, nbr, nnb):
+    """Neighbour rows for particles already sorted by cell (with `half`, of higher index
+    only: the rows after i's own, and i's own row after i); returns the overflow."""
     n, dim = x.shape
     width = nbr.shape[1]
     r2max = radius * radius
@@ -88,10 +89,14 @@ def _fill_list(x, origin, inv_cell, dims, start, radius, nbr, nnb):
         z0 = max(cz - 1, 0)
         z1 = min(cz + 1, dims[2] - 1)
         count = 0
-        for iz in range(z0, z1 + 1):
+        for iz in range(cz if half else z0, z1 + 1):
             for iy in range(max(cy - 1, 0), min(cy + 1, dims[1] - 1) + 1):
+                own_row = iz == cz and iy == cy
+                if half and iz == cz and iy < cy:
+                    continue
                 row = dims[0] * (iy + dims[1] * iz)
-                for j in range(start[row + lo_x], start[row + hi_x + 1]):
+                first = i + 1 if half and own_row else start[row + lo_x]
+                for j in range(first, start[row + hi_x + 1]):
                     r2 = 0.0
                     for d in range(dim):
                         dx = x[i, d] - x[j, d]
@@ -106,8 +111,10 @@ def _fill_list(x, origin, inv_cell, dims, start, radius, nbr, nnb):
     return overflow
 
 
-def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int):
-    """Neighbours within `radius` of every particle of x (x sorted by `grid.order`).
+def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int, half=False):
+    """Neighbours within `radius` of every particle of x (x sorted by `grid.order`);
+    with `half`, only those of higher index, so that each pair is listed once, at its
+    lower index (the solver's list, for passes that give a pair's terms to both).
 
     Returns (nbr, nnb); the table grows if a particle has more than `width`.
     """
@@ -116,7 +123,7 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int):
         nbr = np.empty((n, width), np.int32)
         nnb = np.empty(n, np.int32)
         overflow = _fill_list(x, grid.origin, grid.inv_cell, grid.dims, grid.start,
-                              radius, nbr, nnb)
+                              radius, half, nbr, nnb)
         if overflow == 0:
             return nbr, nnb
         width = int(math.ceil(overflow * 1.25))
@@ -148,15 +155,14 @@ def phase_members(stripes, phase, groups):
 
 @pjit
 def closest_pair(x, nbr, nnb):
-    """(i, j, distance [m]) of the closest listed pair; (-1, -1, inf) when none."""
+    """(i, j, distance [m]) of the closest listed pair; (-1, -1, inf) when none. A full
+    list gives each pair twice, which changes nothing here."""
     n, dim = x.shape
     best = np.full(n, math.inf)
     partner = np.full(n, -1, np.int64)
     for i in prange(n):
         for k in range(nnb[i]):
             j = nbr[i, k]
-            if j < i:
-                continue   # the list is symmetric: each pair once, kept at its lower index
             r2 = 0.0
             for d in range(dim):
                 r2 += (x[i, d] - x[j, d]) ** 2

@@ -148,7 +148,8 @@ class Solver:
         pt = self.particles
         grid = CellGrid(pt.x, self.radius)
         pt.permute(grid.order)
-        self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width)
+        # each pair once, at its lower index (equations.pair_rates)
+        self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width, half=True)
         self.stripes = grid.stripe_bounds()
         self._width = self.nbr.shape[1]
         self._x_at_build = pt.x.copy()

@@ -24,27 +24,27 @@ from awjpipe.sph.kernels import SUPPORT
 def mark_strain_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
     """out[i] = True for a solid particle whose L is zero by construction; own_gradient
     and correct as the last rates evaluation left them (fields.Gradients,
-    sph.gradient_correction)."""
+    sph.gradient_correction). nbr may list each pair once (the solver's half list)."""
     n, dim = x.shape
     radius2 = (SUPPORT * h) ** 2
     for i in range(n):
-        out[i] = False
-        if table[mat[i], P.STRENGTH] == P.STRENGTH_NONE:
-            continue
-        if correct:
-            out[i] = not own_gradient[i]
-            continue
-        out[i] = True
+        solid = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
+        out[i] = solid and (not own_gradient[i] if correct else True)
+    if correct:
+        return
+    # without the correction, a solid with a particle of its own material in its support
+    # resolves strain; a listed pair of one material clears both
+    for i in range(n):
         for k in range(nnb[i]):
             j = nbr[i, k]
-            if mat[j] != mat[i]:
+            if mat[j] != mat[i] or not (out[i] or out[j]):
                 continue
             r2 = 0.0
             for d in range(dim):
                 r2 += (x[i, d] - x[j, d]) ** 2
             if r2 < radius2:
                 out[i] = False
-                break
+                out[j] = False
 
 
 # a pass of its own: with the neighbour scan inlined in this loop it took 8x as long
