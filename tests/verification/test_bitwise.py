@@ -2,9 +2,9 @@
 
 The digests in `awj_bitwise.json` are SHA-256 sums of every field of each run's last
 snapshot, written by `python tests/verification/test_bitwise.py --write`, last in the
-commit where the jet leaves at the block's sides and one-particle grains take their bulk
-speed in the time step (2026-12-15). A change of physics or numerics changes them on
-purpose: rewrite them in that commit and say so.
+commit where the pair passes came to evaluate each pair once (2026-12-17): the sums are
+added in another order, so the last bits changed. A change of physics or numerics changes
+them on purpose: rewrite them in that commit and say so.
 They hold for one machine type: numba compiles for the host CPU, and the libm variant
 can depend on it, so the file records the CPU (as LLVM names it) and numba's version, and
 on another the test is skipped with both named.
