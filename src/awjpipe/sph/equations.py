@@ -31,7 +31,7 @@ import math
 import numba
 import numpy as np
 
-from awjpipe.jit import njit, pjit, prange
+from awjpipe.jit import pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.materials.elastic import equivalent_strain_rate, stress_rate
 from awjpipe.sph.artificial_stress import artificial_stress_pair

@@ -68,8 +68,9 @@ class CellGrid:
 
     def stripe_bounds(self):
         """Index bounds of the particles (sorted by `order`) in each layer of cells along
-        the slowest axis (y in 2D, z in 3D): a particle's neighbours of higher index lie
-        in its own stripe or the next one."""
+        the slowest axis that has more than one (z in 3D; y in 2D and in a 3D grid one
+        cell thick): a particle's neighbours of higher index lie in its own stripe or
+        the next one."""
         per_stripe = int(self.dims[0] * (self.dims[1] if self.dims[2] > 1 else 1))
         return np.ascontiguousarray(self.start[::per_stripe])
 
