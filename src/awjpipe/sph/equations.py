@@ -22,7 +22,7 @@ separately, so an energy budget can name what each did.
 A pair's terms are evaluated once and given to both particles: seen from j, x_ji and
 v_ji are -x_ij and -v_ij and the direction b_j becomes -b_j, so the force per m F is
 -T_ij, while the work, the heat and the approach are the same. On the elastic block of
-benchmarks/throughput.py (2D, 1e4 particles) a step takes 0.71 times the instructions
+benchmarks/throughput.py (2D, 1e4 particles) a step takes 0.70 times the instructions
 of the loop that visited each pair from both sides (docs/performance.md).
 """
 
@@ -67,11 +67,12 @@ def pair_rates(state, nb, table, opt, grad, out):
     solids of one material; solids of different materials meet by contact. With
     `opt.correct`, solid pairs use the corrected directions M^-1 x_ij.
 
-    Each pair is evaluated once, at its lower index, and its terms go to both particles
+    `nb` is the solver's half list (neighbours.neighbour_list with half=True). Each pair
+    is evaluated once, at its lower index, and its terms go to both particles
     (the momentum, the energy and the viscous heat are antisymmetric or symmetric in
     i and j; continuity and L take each side's own volume and direction). Two threads
     never write one particle: the pass runs over the stripes of the neighbour grid
-    (`neighbours.stripe_bounds`) in two phases, even stripes and then odd ones, and a
+    (`neighbours.CellGrid.stripe_bounds`) in two phases, even stripes and then odd ones, and a
     stripe's pairs reach only itself and the next stripe. So the sums, and the results,
     are the same whatever the thread count."""
     # the kernel takes the groups' arrays one by one: a parallel loop can lose writes to
