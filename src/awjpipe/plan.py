@@ -5,17 +5,14 @@ numerics, fidelity; not the case name), so physically identical points of
 different cases (case A at 1 %, case B at 30 deg and case C) are one run.
 """
 
-import functools
 import hashlib
 import itertools
 import json
 
-from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 from awjpipe.config.checks import ConfigError, known_keys
-from awjpipe.config.store import register_schemas
-from awjpipe.config import CONF_DIR
+from awjpipe.config.compose import compose_config, sweep_params
 
 CASES = ("A", "B", "C", "pit3d")
 DESCRIPTIVE = ("name", "reductions", "dx_3d", "duration_3d")
@@ -28,12 +25,6 @@ IMPACT_KEYS = {"angles", "speeds", "seeds", "reference_speed", "sizes", "size_an
                "size_seeds", "sequence", "criterion", "law", "bootstrap"}
 STUDY_KEYS = {"name", "angles", "base", "reference", "default", "verification", "variants",
               "two_scale"}
-
-
-def _compose(overrides, hydra=False):
-    register_schemas()
-    with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-        return compose("config", list(overrides), return_hydra_config=hydra)
 
 
 def physics(cfg):
@@ -65,14 +56,14 @@ def plan(fidelity, seeds=(1,)):
     runs, cases = {}, {}
     for case in CASES:
         base = [f"case={case}", f"fidelity={fidelity}"]
-        sweep = _compose(base, hydra=True).hydra.sweeper.params or {}
+        sweep = sweep_params(base)
         keys = list(sweep)
-        values = [str(sweep[k]).split(",") for k in keys]
+        values = [sweep[k].split(",") for k in keys]
         cases[case] = []
         for combo in itertools.product(*values):
             for seed in seeds:
                 overrides = base + [f"{k}={v}" for k, v in zip(keys, combo)] + [f"scene.seed={seed}"]
-                cfg = OmegaConf.to_container(_compose(overrides), resolve=True)
+                cfg = compose_config(overrides)
                 rid = run_id(cfg)
                 runs.setdefault(rid, run_config(cfg))
                 point = {"angle_deg": cfg["scene"]["angle"],
@@ -84,7 +75,7 @@ def plan(fidelity, seeds=(1,)):
 def impact_settings(fidelity, fidelity_overrides=()):
     """The impact library's settings (conf/impact) with the fidelity's `impact_grid`
     over them (the test fidelity trims the grid)."""
-    cfg = _composed((f"fidelity={fidelity}", *fidelity_overrides))
+    cfg = compose_config((f"fidelity={fidelity}", *fidelity_overrides))
     settings = {**cfg["impact"], **(cfg["fidelity"].get("impact_grid") or {})}
     known_keys(settings, IMPACT_KEYS, "impact")
     return settings
@@ -97,7 +88,7 @@ def impact_plan(fidelity, fidelity_overrides=()):
     other sizes at `size_angles`, the reference speed, `size_seeds`) and `sequence`
     (`sequence.impacts` impacts on one patch at `sequence.angles`)."""
     st = impact_settings(fidelity, fidelity_overrides)
-    base = _composed(("scene=impact", f"fidelity={fidelity}", *fidelity_overrides))
+    base = compose_config(("scene=impact", f"fidelity={fidelity}", *fidelity_overrides))
     default_d = base["scene"]["grain_diameter"]
     seq = st.get("sequence") or {}
     points = [("library", a, v, s, default_d, 1)
@@ -154,8 +145,8 @@ def study_plan(path):
             if value not in variants:
                 raise ConfigError(f"study.variants.{name}.{key}: allowed one of "
                                   f"{sorted(variants)}, got {value!r}")
-        cfgs = [OmegaConf.to_container(_compose(list(study["base"]) + list(v.get("overrides") or [])
-                                                + [f"scene.angle={angle}"]), resolve=True)
+        cfgs = [compose_config(list(study["base"]) + list(v.get("overrides") or [])
+                               + [f"scene.angle={angle}"])
                 for angle in study["angles"]]
         verification = {}
         for scene, scene_overrides in scenes.items():
@@ -195,7 +186,7 @@ def two_scale_study_plan(path, fidelity):
         if variants and study.get(key) not in variants:
             raise ConfigError(f"study.two_scale.{key}: allowed one of {sorted(variants)}, got "
                               f"{study.get(key)!r}")
-    process = _composed((f"fidelity={fidelity}",))["process"]
+    process = compose_config((f"fidelity={fidelity}",))["process"]
     out, runs = {}, {}
     for name, v in variants.items():
         known_keys(v or {}, TWO_SCALE_VARIANT_KEYS, f"study.two_scale.variants.{name}")
@@ -216,7 +207,7 @@ def numerics_overrides(sph, scene_overrides, overrides=()):
     the settings in `overrides` of the materials the scene has. Spacing, duration, block
     and dimension leave the verification scenes as they are: their geometry is counted
     in particle layers, so they have no physical length."""
-    scene = _composed(tuple(scene_overrides))
+    scene = compose_config(tuple(scene_overrides))
     keep = [f"sph.{key}={_hydra_value(value)}" for key, value in sorted(sph.items())
             if value != scene["sph"][key]]
     materials = scene["scene"].get("materials") or {}
@@ -231,18 +222,13 @@ def awj_numerics_overrides(scene):
     """The overrides that run a verification scene with the numerics of the AWJ runs
     (the difference of the AWJ scene's `sph` group from the scene's own), so that
     `snakemake all` verifies the numerics behind its figures."""
-    return numerics_overrides(_composed(("scene=awj",))["sph"], (f"scene={scene}",))
+    return numerics_overrides(compose_config(("scene=awj",))["sph"], (f"scene={scene}",))
 
 
 def _hydra_value(value):
     return str(value).lower() if isinstance(value, bool) else str(value)
 
 
-@functools.cache
-def _composed(overrides):
-    return OmegaConf.to_container(_compose(list(overrides)), resolve=True)
-
-
 def _verification_id(overrides):
     """Variants that share numerics share a verification run."""
-    return run_id(_composed(overrides))
+    return run_id(compose_config(overrides))
