@@ -11,6 +11,7 @@ output files (docs/two-scale.md):
   fit, claims and figure stages read it as they read the SPH's.
 """
 
+import functools
 import json
 import math
 import time
@@ -166,6 +167,7 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
     grid = section_grid(st, number(fidelity, "process_dx", "fidelity", low=0, low_open=True))
     t = st["datum_time"]
 
+    @functools.cache   # the solver's last eta is measured again for its crossings
     def measure(eta):
         depths = [-evolve(grid, m.jet, m.hamiltonian, eta, [t], cfl=st["cfl"],
                           shadowing=st["shadowing"])[0][0] for m in models]
@@ -197,29 +199,51 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
 
 
 def _solve_eta(measure, target, tol=1e-6, iterations=60):
-    """eta with measure(eta) = target: a bracket in log eta, then bisection (the
-    datum grows with eta: deeper pits everywhere)."""
+    """eta with measure(eta) = target to `tol` (relative), the datum growing with eta
+    (deeper pits everywhere): a bracket in log eta, then the Illinois method (regula
+    falsi that halves the residual of an end kept twice in a row: Dowell and Jarratt,
+    BIT 11, 1971) on log measure against log eta. The datum is close to a power of eta,
+    so a few steps do what bisection took 21 for; while the lower end's value is
+    undefined (no crossing yet) the step bisects."""
     lo, hi = 1e-16, None
     eta, history = 1e-9, []
+    f_lo = math.nan   # log(measure / target) at lo, weighted by the Illinois halvings
     for _ in range(40):
         value = measure(eta)[0]
         history.append([eta, value])
         if math.isfinite(value) and value >= target:
-            hi = eta
+            hi, f_hi = eta, math.log(value / target)
             break
-        lo = eta
+        lo, f_lo = eta, _log_ratio(value, target)
         eta *= 10.0
     if hi is None:
         raise InputError(f"calibration: the datum ({target * 1e6:g} um) is not reached for eta "
                          f"up to {eta:.3g} (no crossing of the calibration case's profiles?)")
+    if f_hi < tol:
+        return hi, history
+    replaced = None   # the end the last step replaced
     for _ in range(iterations):
-        mid = math.sqrt(lo * hi)
-        value = measure(mid)[0]
-        history.append([mid, value])
-        if math.isfinite(value) and value >= target:
-            hi = mid
-        else:
-            lo = mid
         if hi / lo - 1.0 < tol:
             break
+        a, b = math.log(lo), math.log(hi)
+        u = b - f_hi * (b - a) / (f_hi - f_lo) if math.isfinite(f_lo) else 0.5 * (a + b)
+        mid = math.exp(min(max(u, a + 1e-3 * (b - a)), b - 1e-3 * (b - a)))
+        value = measure(mid)[0]
+        history.append([mid, value])
+        residual = _log_ratio(value, target)
+        if math.isfinite(residual) and abs(residual) < tol:
+            return mid, history
+        if math.isfinite(value) and value >= target:
+            hi, f_hi = mid, residual
+            f_lo *= 0.5 if replaced == "hi" else 1.0
+            replaced = "hi"
+        else:
+            lo, f_lo = mid, residual
+            f_hi *= 0.5 if replaced == "lo" else 1.0
+            replaced = "lo"
     return math.sqrt(lo * hi), history
+
+
+def _log_ratio(value, target):
+    """log(value / target); NaN where the value is undefined or not positive."""
+    return math.log(value / target) if math.isfinite(value) and value > 0.0 else math.nan
