@@ -30,6 +30,11 @@ from awjpipe.sph.neighbours import closest_pair
 from awjpipe.sph.time_step import mark_strain_free, time_step
 
 
+# the state profiled: case B at standard fidelity, 60 deg, run to DURATION [s]
+OVERRIDES = ["case=B", "fidelity=standard", "scene.angle=60"]
+DURATION = 3e-7
+
+
 def solver_after(overrides):
     """(solver, wall time of the run [s]) of an AWJ run with `overrides`."""
     kept = {}
@@ -50,25 +55,8 @@ def solver_after(overrides):
     return kept["solver"], wall
 
 
-def median_ms(call, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - t0)
-    return 1e3 * statistics.median(times)
-
-
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--duration", type=float, default=3e-7, help="simulated time [s]")
-    ap.add_argument("--repeats", type=int, default=30)
-    ap.add_argument("--set", nargs="*", default=[], help="more Hydra overrides")
-    ap.add_argument("--out", default="results/benchmarks/awj_passes.json")
-    args = ap.parse_args()
-    overrides = ["case=B", "fidelity=standard", "scene.angle=60",
-                 f"fidelity.duration={args.duration}", *args.set]
-    s, wall = solver_after(overrides)
+def step_passes(s):
+    """{name: call} for each pass a step of solver `s` makes, and the step itself."""
     pt = s.particles
     state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat)
     nb = Neighbours(s.nbr, s.nnb, s.stripes)
@@ -103,6 +91,29 @@ def main():
     }
     if not given:
         del passes["solid_gradients"]
+    return passes
+
+
+def median_ms(call, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(times)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=DURATION, help="simulated time [s]")
+    ap.add_argument("--repeats", type=int, default=30)
+    ap.add_argument("--set", nargs="*", default=[], help="more Hydra overrides")
+    ap.add_argument("--out", default="results/benchmarks/awj_passes.json")
+    args = ap.parse_args()
+    overrides = [*OVERRIDES, f"fidelity.duration={args.duration}", *args.set]
+    s, wall = solver_after(overrides)
+    pt = s.particles
+    passes = step_passes(s)
     rows = {name: median_ms(call, args.repeats) for name, call in passes.items()}
     solid = int((s.table[pt.mat, P.STRENGTH] != P.STRENGTH_NONE).sum())
     print(f"{' '.join(overrides)}: {pt.n} particles ({solid} solid), "

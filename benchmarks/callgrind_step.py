@@ -11,6 +11,13 @@ cost of the two control calls cancels. Reports instructions per step and per
 particle-step, and the exponent of instructions per step against N.
 
     python benchmarks/callgrind_step.py [--sizes 1e3 1e4 1e5] [--dims 2 3] [--steps 10]
+    python benchmarks/callgrind_step.py --awj [--steps 10]
+
+With --awj the counts are those of the AWJ state of benchmarks/awj_passes.py (case B,
+standard fidelity, 60 deg, at 0.3 us), for each pass of a step that benchmark times and
+for the step: a native run reaches the state and pickles the particles, materials,
+spacing and numerics; the run under valgrind builds a solver from them (the native run
+takes about 45 s; under valgrind it would take an hour).
 
 Under valgrind the CPU looks different to LLVM, so numba would miss its cache and
 compile inside valgrind (more than 10 min for the first, 1e3-particle, run). Both the
@@ -24,6 +31,7 @@ import argparse
 import json
 import math
 import os
+import pickle
 import re
 import subprocess
 import sys
@@ -41,25 +49,42 @@ def control(flag):
                    capture_output=True, timeout=120)
 
 
-def one(dim, size, steps, counted):
-    """A block of `size` particles: one step, then `steps` and 2 x `steps` steps, each
-    interval dumped when `counted` (the run inside valgrind)."""
-    sys.path.insert(0, str(REPO / "benchmarks"))
+def block_solver(dim, size):
+    """The elastic block of benchmarks/throughput.py, `size` particles, on one thread."""
     from throughput import DX, elastic_block
 
     from awjpipe.sph.numerics import Numerics
     from awjpipe.sph.solver import Solver
     pt, mats = elastic_block(dim, size)
-    solver = Solver(pt, mats, DX, Numerics(threads=1))
+    return Solver(pt, mats, DX, Numerics(threads=1))
+
+
+def awj_solver(state):
+    """A solver at the AWJ state of benchmarks/awj_passes.py. The first call runs the
+    scene there natively and pickles what a Solver is built from to `state`; later calls
+    build the solver from that file."""
+    from awjpipe.sph.solver import Solver
+    if not state.exists():
+        from awj_passes import DURATION, OVERRIDES, solver_after
+        s, _ = solver_after([*OVERRIDES, f"fidelity.duration={DURATION}"])
+        state.write_bytes(pickle.dumps((s.particles, s.materials, s.dx, s.num)))
+    return Solver(*pickle.loads(state.read_bytes()))
+
+
+def one(solver, calls, steps, counted):
+    """One step, then for each of `calls` ({name: call}) `steps` and 2 x `steps` calls,
+    each interval dumped when `counted` (the run inside valgrind)."""
     solver.step()
-    if counted:
-        control("-z")
-    for k in (steps, 2 * steps):
-        for _ in range(k):
-            solver.step()
+    for call in calls.values():
         if counted:
-            control("-d")
+            control("-z")
+        for k in (steps, 2 * steps):
+            for _ in range(k):
+                call()
+            if counted:
+                control("-d")
     print(f"particles {solver.particles.n}")
+    print("counted: " + "|".join(calls))
 
 
 # one thread, generic code, a fixed hash seed, and no OpenBLAS threads: callgrind counts
@@ -69,10 +94,13 @@ ENV = {**os.environ, "NUMBA_NUM_THREADS": "1", "NUMBA_CPU_NAME": "generic", "PYT
        "OPENBLAS_NUM_THREADS": "1"}
 
 
-def instructions_per_step(dim, size, steps):
-    """(instructions per step, particles) from the two dumps of one run under callgrind."""
-    one_run = [sys.executable, __file__, "--one", str(dim), str(int(size)), str(steps)]
-    subprocess.run([*one_run, "0"], check=True, capture_output=True, env=ENV)  # fills the cache
+def instructions_per_call(solver_args, steps):
+    """({name: instructions per call}, particles) from the dumps of one run under
+    callgrind, two for each call; `solver_args` picks the solver on this script's
+    command line."""
+    one_run = [sys.executable, __file__, *solver_args, "--steps", str(steps), "--counted"]
+    # the native run fills numba's cache (and with --awj-state writes the state)
+    subprocess.run([*one_run, "0"], check=True, capture_output=True, env=ENV)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         proc = subprocess.run(
@@ -80,13 +108,17 @@ def instructions_per_step(dim, size, steps):
             capture_output=True, text=True, env=ENV)
         if proc.returncode:
             raise RuntimeError(proc.stderr[-3000:])
-        short, long = (int(re.search(r"^summary: (\d+)", Path(f"{out}.{part}").read_text(),
-                                     re.M).group(1)) for part in (1, 2))
+        names = re.search(r"^counted: (.*)$", proc.stdout, re.M).group(1).split("|")
+        dumps = [int(re.search(r"^summary: (\d+)", Path(f"{out}.{k}").read_text(),
+                               re.M).group(1)) for k in range(1, 2 * len(names) + 1)]
         particles = int(re.search(r"particles (\d+)", proc.stdout).group(1))
-    if long <= short:
-        raise RuntimeError(f"{dim}D n={particles}: {2 * steps} steps counted {long} "
-                           f"instructions, {steps} steps {short}")
-    return (long - short) / steps, particles
+    counts = {}
+    for name, short, long in zip(names, dumps[::2], dumps[1::2]):
+        if long <= short:
+            raise RuntimeError(f"{name}, n={particles}: twice the calls counted {long} "
+                               f"instructions, once {short}")
+        counts[name] = (long - short) / steps
+    return counts, particles
 
 
 def main():
@@ -94,16 +126,41 @@ def main():
     ap.add_argument("--sizes", type=float, nargs="+", default=[1e3, 1e4, 1e5])
     ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
     ap.add_argument("--steps", type=int, default=10)
-    ap.add_argument("--one", type=int, nargs=4, help=argparse.SUPPRESS)
+    ap.add_argument("--awj", action="store_true",
+                    help="count the steps of the AWJ state of benchmarks/awj_passes.py")
+    ap.add_argument("--block", type=int, nargs=2, help=argparse.SUPPRESS)      # dim, size
+    ap.add_argument("--awj-state", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--counted", type=int, help=argparse.SUPPRESS)
     ap.add_argument("--out", type=Path, default=REPO / "results/benchmarks/callgrind_step.json")
     args = ap.parse_args()
-    if args.one:
-        one(*args.one[:3], counted=bool(args.one[3]))
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    if args.counted is not None:
+        if args.awj_state:
+            from awj_passes import step_passes
+            solver = awj_solver(args.awj_state)
+            calls = step_passes(solver)
+        else:
+            solver = block_solver(*args.block)
+            calls = {"step": solver.step}
+        one(solver, calls, args.steps, counted=bool(args.counted))
+        return 0
+    if args.awj:
+        with tempfile.TemporaryDirectory() as tmp:
+            counts, n = instructions_per_call(
+                ["--awj-state", str(Path(tmp) / "awj_state.pickle")], args.steps)
+        print(f"AWJ state, {n} particles: instructions per call (per particle)")
+        for name, count in counts.items():
+            print(f"  {name:38s} {count:11.4g} ({count / n:7.0f})")
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps({"steps": args.steps, "awj": {
+            "particles": n, "instructions_per_call": counts}}, indent=1))
         return 0
     rows = []
     for dim in args.dims:
         for size in args.sizes:
-            per_step, n = instructions_per_step(dim, size, args.steps)
+            counts, n = instructions_per_call(["--block", str(dim), str(int(size))],
+                                              args.steps)
+            per_step = counts["step"]
             rows.append({"dim": dim, "particles": n, "instructions_per_step": per_step,
                          "instructions_per_particle_step": per_step / n})
             print(f"{dim}D n={n:>7d} instructions/step={per_step:.4g} "

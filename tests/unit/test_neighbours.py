@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from awjpipe.sph.neighbours import CellGrid, neighbour_list
+from awjpipe.sph.neighbours import CellGrid, bounds, max_displacement, neighbour_list
 
 
 def brute_force_pairs(x, radius):
@@ -29,6 +29,7 @@ def test_neighbour_list_equals_brute_force(dim, layout):
              for i in range(n) for j in nbr[i, :nnb[i]]}
     assert found == brute_force_pairs(x, radius)
     assert nbr.shape[1] >= nnb.max()
+    assert nbr.dtype == np.uint32   # the pair loops index without a negative-index test
     # the half list: each of those pairs once, at its lower (sorted) index
     nbr, nnb = neighbour_list(xs, grid, radius, width=4, half=True)
     listed = [(i, int(j)) for i in range(n) for j in nbr[i, :nnb[i]]]
@@ -46,3 +47,15 @@ def test_cell_order_sorts_by_cell():
     linear = cells[:, 0] + grid.dims[0] * cells[:, 1]
     assert np.all(np.diff(linear) >= 0)
     assert sorted(grid.order.tolist()) == list(range(400))
+
+
+def test_bounds_and_displacement_equal_numpy():
+    rng = np.random.default_rng(5)
+    for dim in (2, 3):
+        x = rng.standard_normal((300, dim))
+        moved = x + 1e-3 * rng.standard_normal(x.shape)
+        lo, hi = bounds(x)
+        assert np.array_equal(lo, x.min(axis=0)) and np.array_equal(hi, x.max(axis=0))
+        assert max_displacement(moved, x) == np.sqrt(((moved - x) ** 2).sum(axis=1)).max()
+    lo, hi = bounds(np.zeros((0, 2)))
+    assert np.array_equal(lo, [0.0, 0.0]) and np.array_equal(hi, [0.0, 0.0])

@@ -124,7 +124,7 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                 xi2 = x[i, 2] if dim == 3 else 0.0
                 vi2 = v[i, 2] if dim == 3 else 0.0
                 rho_i, p_i, c_i, inv_rho_i = rho[i], p[i], c[i], inv_rho[i]
-                mass_i, vol_i = mass[i], vol[i]
+                mass_i, vol_i, own_i = mass[i], vol[i], own_gradient[i]
                 div_i = 0.0
                 diffusion_i = 0.0
                 a0 = 0.0
@@ -147,34 +147,34 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                     dv1 = vi1 - v[j, 1]
                     dv2 = vi2 - v[j, 2] if dim == 3 else 0.0
                     vr = dv0 * dx0 + dv1 * dx1 + dv2 * dx2
-                    vol_j = vol[j]
-                    same = mat[j] == mi
+                    vol_j, rho_j, solid_j, mat_j = vol[j], rho[j], solid[j], mat[j]
+                    same = mat_j == mi
                     if delta > 0.0 and same:
-                        diffusion_i += diffusion_pair(vol_j, rho_i, rho[j], F)
-                        diffusion[j] += diffusion_pair(vol_i, rho[j], rho_i, F)
-                    both_solid = solid_i and solid[j] and same
-                    contact = solid_i and solid[j] and not same
+                        diffusion_i += diffusion_pair(vol_j, rho_i, rho_j, F)
+                        diffusion[j] += diffusion_pair(vol_i, rho_j, rho_i, F)
+                    both_solid = solid_i and solid_j and same
+                    contact = solid_i and solid_j and not same
                     if (both_solid or contact) and correct:
-                        bi0, bi1, bi2 = apply(minv, i, dx0, dx1, dx2)
-                        bj0, bj1, bj2 = apply(minv, j, dx0, dx1, dx2)
+                        bi0, bi1, bi2 = apply(minv, i, dx0, dx1, dx2, dim)
+                        bj0, bj1, bj2 = apply(minv, j, dx0, dx1, dx2, dim)
                     else:
                         bi0, bi1, bi2, bj0, bj1, bj2 = dx0, dx1, dx2, dx0, dx1, dx2
                     if both_solid and not given:
                         add_outer(L, i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
                         add_outer(L, j, -vol_i * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
                     # seen from j, x_ji = -x_ij, v_ji = -v_ij and its direction -b_j
-                    div_i += continuity_pair(own_gradient[i], contact, vol_j, vr, dv0, dv1, dv2,
+                    div_i += continuity_pair(own_i, contact, vol_j, vr, dv0, dv1, dv2,
                                              bi0, bi1, bi2, F)
                     div[j] += continuity_pair(own_gradient[j], contact, vol_i, vr, dv0, dv1, dv2,
                                               bj0, bj1, bj2, F)
                     # the viscosity pushes along u, on the approach vr_av (the same seen from j)
                     u0, u1, u2, vr_av = dx0, dx1, dx2, vr
-                    if solid_i != solid[j] and av_interface != INTERFACE_PAIR:
-                        ms = mi if solid_i else mat[j]
+                    if solid_i != solid_j and av_interface != INTERFACE_PAIR:
+                        ms = mi if solid_i else mat_j
                         u0, u1, u2, vr_av = interface_approach(
                             av_interface, solid_i, ms, colour, fill[i] if solid_i else fill[j],
                             i, j, h, dx0, dx1, dx2, dv0, dv1, dv2, vr)
-                    visc = monaghan(vr_av, r2, eta2, h, c_i, c[j], rho_i, rho[j], av_alpha,
+                    visc = monaghan(vr_av, r2, eta2, h, c_i, c[j], rho_i, rho_j, av_alpha,
                                     av_beta)
                     inv_rr = inv_rho_i * inv_rho[j]
                     f0, f1, f2 = pressure_force(p_i, p[j], inv_rr, bi0, bi1, bi2, bj0, bj1,
@@ -182,14 +182,14 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                     f0 -= visc * u0
                     f1 -= visc * u1
                     f2 -= visc * u2
-                    if solid_i or solid[j]:
+                    if solid_i or solid_j:
                         f0, f1, f2 = add_deviatoric_force(f0, f1, f2, s, i, j, inv_rr, bi0,
                                                           bi1, bi2, bj0, bj1, bj2, dim)
                     heat = 0.0   # the pair's hourglass heat per m F (booked with the viscosity)
                     art = 0.0    # and its artificial-stress work
                     if both_solid and hourglass > 0.0:
                         kh, e0, e1, e2 = hourglass_pair(L, i, j, dv0, dv1, dv2, dx0, dx1, dx2,
-                                                        r2, eta2, h, c_i, c[j], rho_i, rho[j],
+                                                        r2, eta2, h, c_i, c[j], rho_i, rho_j,
                                                         hourglass, dim)
                         f0 += kh * e0
                         f1 += kh * e1

@@ -79,33 +79,40 @@ def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, corre
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]
-                takes_j = solid[i] or with_colour
+                solid_i, mat_i, vol_i = solid[i], mat[i], vol[i]
+                xi0, xi1 = x[i, 0], x[i, 1]
+                vi0, vi1 = v[i, 0], v[i, 1]
+                xi2 = x[i, 2] if dim == 3 else 0.0
+                vi2 = v[i, 2] if dim == 3 else 0.0
+                takes_j = solid_i or with_colour
                 for slot in range(nnb[i]):
                     j = nbr[i, slot]   # j > i: the solver's half list
-                    to_i = solid[j] and takes_j
-                    to_j = solid[i] and (solid[j] or with_colour)
+                    solid_j = solid[j]
+                    to_i = solid_j and takes_j
+                    to_j = solid_i and (solid_j or with_colour)
                     if not (to_i or to_j):
                         continue
-                    same = mat[j] == mat[i]
-                    dx0 = x[i, 0] - x[j, 0]
-                    dx1 = x[i, 1] - x[j, 1]
-                    dx2 = x[i, 2] - x[j, 2] if dim == 3 else 0.0
+                    mat_j = mat[j]
+                    same = mat_j == mat_i
+                    dx0 = xi0 - x[j, 0]
+                    dx1 = xi1 - x[j, 1]
+                    dx2 = xi2 - x[j, 2] if dim == 3 else 0.0
                     q = math.sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2) * inv_h
                     if with_colour and q < SUPPORT and same:
                         own[i] += vol[j]   # both are solids of one material
-                        own[j] += vol[i]
+                        own[j] += vol_i
                     F = f_norm * shape_f(kid, q)
                     if F == 0.0:
                         continue
-                    dv0 = v[i, 0] - v[j, 0]
-                    dv1 = v[i, 1] - v[j, 1]
-                    dv2 = v[i, 2] - v[j, 2] if dim == 3 else 0.0
+                    dv0 = vi0 - v[j, 0]
+                    dv1 = vi1 - v[j, 1]
+                    dv2 = vi2 - v[j, 2] if dim == 3 else 0.0
                     if to_i:
-                        _add_side(i, mat[j], -vol[j] * F, 1.0, solid[i], same, correct,
+                        _add_side(i, mat_j, -vol[j] * F, 1.0, solid_i, same, correct,
                                   with_colour, dx0, dx1, dx2, dv0, dv1, dv2, dim, minv, m_own,
                                   L, colour)
                     if to_j:
-                        _add_side(j, mat[i], -vol[i] * F, -1.0, solid[j], same, correct,
+                        _add_side(j, mat_i, -vol_i * F, -1.0, solid_j, same, correct,
                                   with_colour, dx0, dx1, dx2, dv0, dv1, dv2, dim, minv, m_own,
                                   L, colour)
     for i in prange(n):
@@ -134,7 +141,8 @@ def _add_side(a, m_other, g, sign, solid_a, same, correct, with_colour, dx0, dx1
     if with_colour:
         colour[a, m_other, 0] -= sign * g * dx0
         colour[a, m_other, 1] -= sign * g * dx1
-        colour[a, m_other, 2] -= sign * g * dx2
+        if dim == 3:
+            colour[a, m_other, 2] -= sign * g * dx2
     if not solid_a:
         return
     if correct:

@@ -4,7 +4,7 @@ Particles are binned into cubic cells of edge >= the search radius and counting-
 sorted by linear cell index (x fastest). After the caller reorders its arrays by
 `order`, the three cells of a row (cx-1..cx+1 at fixed cy, cz) are one contiguous
 index range, so each particle scans 3 (2D) or 9 (3D) contiguous runs instead of 9
-or 27 cells. The list is a fixed-width table `nbr[i, :nnb[i]]` (self excluded),
+or 27 cells. The list is a fixed-width table `nbr[i, :nnb[i]]` (self excluded, uint32),
 filled in parallel, one row per particle; a half list holds each pair once.
 """
 
@@ -49,6 +49,37 @@ def _bin_and_sort(x, origin, inv_cell, dims):
     return order, start
 
 
+@njit
+def bounds(x):
+    """(lowest, highest) coordinate along each axis; zeros for no particles. (NumPy's
+    x.min(axis=0) and x.max(axis=0) of a (9 220, 2) array took 0.65 ms together here,
+    this 0.03 ms.)"""
+    n, dim = x.shape
+    lo = np.zeros(dim)
+    hi = np.zeros(dim)
+    if n:
+        lo[:] = x[0]
+        hi[:] = x[0]
+    for i in range(1, n):
+        for d in range(dim):
+            lo[d] = min(lo[d], x[i, d])
+            hi[d] = max(hi[d], x[i, d])
+    return lo, hi
+
+
+@njit
+def max_displacement(x, x0):
+    """The largest |x_i - x0_i| [m] (0 for no particles)."""
+    n, dim = x.shape
+    largest = 0.0
+    for i in range(n):
+        r2 = 0.0
+        for d in range(dim):
+            r2 += (x[i, d] - x0[i, d]) ** 2
+        largest = max(largest, r2)
+    return math.sqrt(largest)
+
+
 class CellGrid:
     """Cell binning of a particle set; `order` sorts particles by cell."""
 
@@ -56,8 +87,7 @@ class CellGrid:
         if not radius > 0:
             raise ValueError(f"neighbour radius must be > 0, got {radius}")
         dim = x.shape[1]
-        lo = x.min(axis=0) if len(x) else np.zeros(dim)
-        hi = x.max(axis=0) if len(x) else np.zeros(dim)
+        lo, hi = bounds(x)
         self.origin = np.zeros(3)
         self.origin[:dim] = lo
         self.inv_cell = 1.0 / radius
@@ -121,7 +151,9 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int, hal
     """
     n = x.shape[0]
     while True:
-        nbr = np.empty((n, width), np.int32)
+        # unsigned, so that numba indexes with j without first testing it for a negative
+        # (wrap-around) index: 13 % of the AWJ step's instructions (docs/performance.md)
+        nbr = np.empty((n, width), np.uint32)
         nnb = np.empty(n, np.int32)
         overflow = _fill_list(x, grid.origin, grid.inv_cell, grid.dims, grid.start,
                               radius, half, nbr, nnb)
@@ -139,7 +171,7 @@ def phase_members(stripes, phase, groups):
     ids = np.arange(phase, len(stripes) - 1, 2)
     ends = np.cumsum(stripes[ids + 1] - stripes[ids])   # members up to each stripe's end
     total = ends[-1] if len(ends) else 0
-    members = np.empty(total, np.int64)
+    members = np.empty(total, np.uint64)   # unsigned, as neighbour_list's rows
     t = 0
     for s in ids:
         for i in range(stripes[s], stripes[s + 1]):

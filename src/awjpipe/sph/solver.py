@@ -32,7 +32,7 @@ from awjpipe.sph.fields import Gradients, Neighbours, PairState, Rates, pair_opt
 from awjpipe.sph.gradient_correction import solid_gradients
 from awjpipe.sph.guards import FIELDS_CHECKED, first_nonfinite
 from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
-from awjpipe.sph.neighbours import CellGrid, closest_pair, neighbour_list
+from awjpipe.sph.neighbours import CellGrid, closest_pair, max_displacement, neighbour_list
 from awjpipe.sph.time_step import mark_strain_free, time_step
 
 
@@ -173,7 +173,7 @@ class Solver:
         return gone
 
     def _neighbours_stale(self):
-        moved = np.sqrt(((self.particles.x - self._x_at_build) ** 2).sum(axis=1)).max()
+        moved = max_displacement(self.particles.x, self._x_at_build)
         return 2.0 * moved > self.radius - SUPPORT * self.h
 
     def rates(self):

@@ -108,8 +108,10 @@ def invert_or_identity(T, i, dim):
 
 
 @njit(inline="always")
-def apply(T, i, a0, a1, a2):
-    """T_i a."""
+def apply(T, i, a0, a1, a2, dim):
+    """T_i a; in 2D, of a T_i whose third row and column are the identity's (a2 = 0)."""
+    if dim == 2:
+        return T[i, 0, 0] * a0 + T[i, 0, 1] * a1, T[i, 1, 0] * a0 + T[i, 1, 1] * a1, 0.0
     return (T[i, 0, 0] * a0 + T[i, 0, 1] * a1 + T[i, 0, 2] * a2,
             T[i, 1, 0] * a0 + T[i, 1, 1] * a1 + T[i, 1, 2] * a2,
             T[i, 2, 0] * a0 + T[i, 2, 1] * a1 + T[i, 2, 2] * a2)

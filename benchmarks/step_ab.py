@@ -1,0 +1,99 @@
+"""The AWJ step of two source trees of awjpipe, timed in turns: a wall-time comparison
+that holds on a shared machine whose speed drifts within a minute.
+
+Each tree gets a worker process that reaches the AWJ state of benchmarks/awj_passes.py
+with its own code (both workers at once, untimed), then waits. The workers then
+take turns: in each round one runs `--steps` steps, timed, then the other, in an order
+that alternates between rounds, while the other sleeps. A round's ratio compares the
+two trees within a few hundred milliseconds of each other, so the drift cancels in it;
+the report is the median and the quartiles of the ratios, and each tree's median step.
+
+    python benchmarks/step_ab.py OLD_TREE NEW_TREE [--rounds 40] [--steps 10]
+
+A tree is a checkout of this repository (e.g. `git worktree add /tmp/old COMMIT`); its
+package is imported from TREE/src, on one thread, and reaches the state through this
+checkout's benchmarks/awj_passes.py (5da93b9 and later have what that imports).
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+# the worker reaches the state with this checkout's benchmarks/awj_passes.py and the
+# tree's package
+WORKER = r"""
+import sys, time
+sys.path.insert(0, sys.argv[1])
+from awj_passes import DURATION, OVERRIDES, solver_after
+solver, _ = solver_after([*OVERRIDES, f"fidelity.duration={DURATION}"])
+print("ready", solver.particles.n, flush=True)
+for line in sys.stdin:
+    steps = int(line)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        solver.step()
+    print(time.perf_counter() - t0, flush=True)
+"""
+
+
+def worker(tree):
+    tree = Path(tree).resolve()
+    env = {**os.environ, "PYTHONPATH": str(tree / "src"), "NUMBA_NUM_THREADS": "1",
+           "OPENBLAS_NUM_THREADS": "1", "PYTHONWARNINGS": "ignore"}
+    return subprocess.Popen([sys.executable, "-c", WORKER, str(Path(__file__).parent)],
+                            cwd=tree, env=env, text=True, stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+
+
+def timed(proc, steps):
+    """Wall time [s] of `steps` steps in worker `proc`."""
+    proc.stdin.write(f"{steps}\n")
+    proc.stdin.flush()
+    return float(proc.stdout.readline())
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("old", help="source tree A (the reference)")
+    ap.add_argument("new", help="source tree B")
+    ap.add_argument("--rounds", type=int, default=40)
+    ap.add_argument("--steps", type=int, default=10, help="steps per turn")
+    ap.add_argument("--out", type=Path, default=Path("results/benchmarks/step_ab.json"))
+    args = ap.parse_args()
+    procs = [worker(args.old), worker(args.new)]
+    counts = []
+    for tree, proc in zip((args.old, args.new), procs):
+        words = proc.stdout.readline().split()
+        if not words or words[0] != "ready":
+            raise SystemExit(f"{tree}: the worker did not reach the AWJ state")
+        counts.append(int(words[1]))
+    times = ([], [])
+    for r in range(args.rounds):
+        for side in ((0, 1) if r % 2 == 0 else (1, 0)):
+            times[side].append(timed(procs[side], args.steps) / args.steps)
+        print(f"round {r + 1}/{args.rounds}: {1e3 * times[0][-1]:.2f} / "
+              f"{1e3 * times[1][-1]:.2f} ms", file=sys.stderr, flush=True)
+    for proc in procs:
+        proc.stdin.close()
+        proc.wait()
+    ratios = sorted(a / b for a, b in zip(*times))
+    q1, median, q3 = statistics.quantiles(ratios, n=4)
+    result = {"old": str(args.old), "new": str(args.new), "particles": counts,
+              "rounds": args.rounds, "steps_per_turn": args.steps,
+              "median_step_ms": [1e3 * statistics.median(t) for t in times],
+              "ratio_median": median, "ratio_quartiles": [q1, q3]}
+    print(f"particles {counts[0]} / {counts[1]}; median step "
+          f"{result['median_step_ms'][0]:.2f} / {result['median_step_ms'][1]:.2f} ms; "
+          f"old / new per round: median {median:.3f} (quartiles {q1:.3f}-{q3:.3f}), "
+          f"{args.rounds} rounds of {args.steps} steps")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
