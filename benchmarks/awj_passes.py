@@ -77,8 +77,7 @@ def step_passes(s):
                                        s.strain_free, s.table, s.h, num.cfl,
                                        num.cfl_acceleration),
         "mark_strain_free (for bulk)": lambda: mark_strain_free(
-            pt.x, pt.mat, s.nbr, s.nnb, s.table, s.own_gradient, opt.correct, s.h,
-            s.strain_free),
+            pt.x, pt.mat, nb, s.table, s.own_gradient, opt.correct, s.h, s.strain_free),
         "update_state": lambda: update_state(s.table, pt.mat, pt.rho, pt.e, pt.s, pt.damage,
                                              pt.dp, pt.eps_p, pt.eps_rate, pt.p, pt.c, False),
         "first_nonfinite (guard)": lambda: first_nonfinite(pt.x, pt.v, pt.rho, pt.e, pt.p,

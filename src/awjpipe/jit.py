@@ -53,3 +53,12 @@ def pjit(func):
 
 
 prange = numba.prange
+
+
+def axes(x):
+    """(0,) * x.shape[1], for a kernel that sets dim = len(axes): a tuple's length is
+    part of its numba type, so the kernel is compiled once for 2D and once for 3D, with
+    its tests of dim folded and its loops over the axes unrolled. (From x.shape[1], dim
+    is a run-time number; in 2D the AWJ step then counted 8 % more instructions,
+    docs/performance.md.)"""
+    return (0,) * x.shape[1]

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from awjpipe.sph.neighbours import CellGrid, bounds, max_displacement, neighbour_list
+from awjpipe.sph.neighbours import (CellGrid, bounds, max_displacement, neighbour_list,
+                                    phase_members)
 
 
 def brute_force_pairs(x, radius):
@@ -59,3 +60,20 @@ def test_bounds_and_displacement_equal_numpy():
         assert max_displacement(moved, x) == np.sqrt(((moved - x) ** 2).sum(axis=1)).max()
     lo, hi = bounds(np.zeros((0, 2)))
     assert np.array_equal(lo, [0.0, 0.0]) and np.array_equal(hi, [0.0, 0.0])
+
+
+def test_phase_runs_cover_the_stripes_and_split_the_work():
+    # six stripes of four rows; the odd ones (1, 3, 5) hold rows of 10, 1 and 1 pairs
+    stripes = np.array([0, 4, 8, 12, 16, 20, 24])
+    nnb = np.zeros(24, np.int32)
+    nnb[4:8], nnb[12:16], nnb[20:24] = 10, 1, 1
+    members, starts = phase_members(stripes, nnb, 1, 2)
+    assert members.tolist() == [*range(4, 8), *range(12, 16), *range(20, 24)]
+    assert members.dtype == np.uint64
+    # a row's work is its pairs plus one: 44, 8 and 8. The heavy first stripe alone
+    # (44 against 16) splits it better than a cut by particle counts, after stripe 3
+    # (52 against 8)
+    assert starts.tolist() == [0, 4, 12]
+    members, starts = phase_members(stripes, nnb, 0, 1)
+    assert members.tolist() == [*range(0, 4), *range(8, 12), *range(16, 20)]
+    assert starts.tolist() == [0, 12]

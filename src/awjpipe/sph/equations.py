@@ -31,7 +31,7 @@ import math
 import numba
 import numpy as np
 
-from awjpipe.jit import pjit, prange
+from awjpipe.jit import axes, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.materials.elastic import equivalent_strain_rate, stress_rate
 from awjpipe.sph.artificial_stress import artificial_stress_pair
@@ -44,7 +44,7 @@ from awjpipe.sph.interface_viscosity import interface_approach
 from awjpipe.sph.kernels import norm, shape_f
 from awjpipe.sph.neighbours import phase_members
 from awjpipe.sph.stress_divergence import add_deviatoric_force, pressure_force
-from awjpipe.sph.tensor import add_outer, apply, set_zero
+from awjpipe.sph.tensor import add_outer, apply, load, outer_added, set_zero, store
 
 
 @pjit
@@ -78,7 +78,7 @@ def pair_rates(state, nb, table, opt, grad, out):
     # the kernel takes the groups' arrays one by one: a parallel loop can lose writes to
     # arrays that reach it inside a tuple (numba issues #5872, #7135; measured here too)
     _pair_loop(*state, *nb, table, *opt, grad.minv, grad.L, grad.own_gradient, grad.colour,
-               grad.fill, *out, numba.get_num_threads())
+               grad.fill, *out, numba.get_num_threads(), axes(state.x))
 
 
 @pjit
@@ -88,8 +88,9 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                given, with_colour,                                # fields.pair_options
                minv, L, own_gradient, colour, fill,               # fields.Gradients
                drho, acc, de, de_visc, de_art,                    # fields.Rates
-               groups):                                           # runs a phase splits into
-    n, dim = x.shape
+               groups, axes):                                     # runs a phase splits into;
+    n = x.shape[0]                                                # jit.axes
+    dim = len(axes)
     inv_h = 1.0 / h
     w_norm = norm(kid, h, dim)
     f_norm = w_norm * inv_h * inv_h
@@ -111,7 +112,7 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
         de_visc[i] = 0.0
         de_art[i] = 0.0
     for phase in range(2):
-        members, starts = phase_members(stripes, phase, groups)
+        members, starts = phase_members(stripes, nnb, phase, groups)
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]
@@ -133,6 +134,10 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                 dei = 0.0
                 dvi = 0.0
                 dai = 0.0
+                # i's L sums in registers over its row, from what it holds now: no other
+                # thread and no j of the row writes particle i meanwhile, so it adds in the
+                # order it would in memory
+                L_i = load(L, i, dim)
                 for slot in range(nnb[i]):
                     j = nbr[i, slot]   # j > i: the solver's half list
                     dx0 = xi0 - x[j, 0]
@@ -160,7 +165,7 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                     else:
                         bi0, bi1, bi2, bj0, bj1, bj2 = dx0, dx1, dx2, dx0, dx1, dx2
                     if both_solid and not given:
-                        add_outer(L, i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
+                        L_i = outer_added(L_i, -vol_j * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
                         add_outer(L, j, -vol_i * F, dv0, dv1, dv2, dx0, dx1, dx2, dim)
                     # seen from j, x_ji = -x_ij, v_ji = -v_ij and its direction -b_j
                     div_i += continuity_pair(own_i, contact, vol_j, vr, dv0, dv1, dv2,
@@ -220,6 +225,8 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                     de_visc[j] += scale_j * heat
                     dai += scale * art
                     de_art[j] += scale_j * art
+                if not given:
+                    store(L, i, L_i, dim)
                 div[i] += div_i
                 diffusion[i] += diffusion_i
                 acc[i, 0] += a0

@@ -25,7 +25,7 @@ import math
 import numba
 import numpy as np
 
-from awjpipe.jit import njit, pjit, prange
+from awjpipe.jit import axes, njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.sph.kernels import SUPPORT, norm, shape_f
 from awjpipe.sph.neighbours import phase_members
@@ -50,14 +50,15 @@ def solid_gradients(state, nb, table, opt, grad):
     # equations.pair_rates)
     _gradient_loop(state.x, state.v, state.mass, state.rho, state.mat, nb.nbr, nb.nnb,
                    nb.stripes, table, opt.kid, opt.h, opt.correct, opt.with_colour, *grad,
-                   numba.get_num_threads())
+                   numba.get_num_threads(), axes(state.x))
 
 
 @pjit
 def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, correct, with_colour,
                    minv, m_own, L, own_gradient, colour, fill,   # fields.Gradients
-                   groups):
-    n, dim = x.shape
+                   groups, axes):   # jit.axes
+    n = x.shape[0]
+    dim = len(axes)
     inv_h = 1.0 / h
     f_norm = norm(kid, h, dim) * inv_h * inv_h
     radius = SUPPORT * h
@@ -75,7 +76,7 @@ def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, corre
         set_zero(m_own, i)
         set_zero(L, i)
     for phase in range(2):
-        members, starts = phase_members(stripes, phase, groups)
+        members, starts = phase_members(stripes, nnb, phase, groups)
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from awjpipe.jit import njit, pjit, prange
+from awjpipe.jit import axes, njit, pjit, prange
 
 
 @njit
@@ -106,10 +106,11 @@ class CellGrid:
 
 
 @pjit
-def _fill_list(x, origin, inv_cell, dims, start, radius, half, nbr, nnb):
+def _fill_list(x, origin, inv_cell, dims, start, radius, half, nbr, nnb, axes):
     """Neighbour rows for particles already sorted by cell (with `half`, of higher index
     only: the rows after i's own, and i's own row after i); returns the overflow."""
-    n, dim = x.shape
+    n = x.shape[0]
+    dim = len(axes)   # jit.axes
     width = nbr.shape[1]
     r2max = radius * radius
     overflow = 0
@@ -156,21 +157,32 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int, hal
         nbr = np.empty((n, width), np.uint32)
         nnb = np.empty(n, np.int32)
         overflow = _fill_list(x, grid.origin, grid.inv_cell, grid.dims, grid.start,
-                              radius, half, nbr, nnb)
+                              radius, half, nbr, nnb, axes(x))
         if overflow == 0:
             return nbr, nnb
         width = int(math.ceil(overflow * 1.25))
 
 
 @njit
-def phase_members(stripes, phase, groups):
+def phase_members(stripes, nnb, phase, groups):
     """For a pass over each pair once, at its lower index, in two phases: the particles
     of the stripes phase, phase + 2, ... (CellGrid.stripe_bounds; no two of them reach
     the same particle), in index order, and where each of `groups` runs of them starts,
-    one run per thread, cut at stripe bounds into about equal particle counts."""
+    one run per thread. The runs are cut at the stripe bounds nearest to equal work, a
+    row's work taken as its nnb listed pairs plus one: by particle counts, the 2D
+    elastic block of 2e4 particles gave one thread 16 % more pairs than the other.
+    Which thread takes a stripe does not change the order of any particle's sums."""
     ids = np.arange(phase, len(stripes) - 1, 2)
-    ends = np.cumsum(stripes[ids + 1] - stripes[ids])   # members up to each stripe's end
-    total = ends[-1] if len(ends) else 0
+    ends = np.empty(len(ids), np.int64)   # members up to each stripe's end
+    work = np.empty(len(ids), np.int64)   # and work
+    total = 0
+    done = 0
+    for k in range(len(ids)):
+        total += stripes[ids[k] + 1] - stripes[ids[k]]
+        for i in range(stripes[ids[k]], stripes[ids[k] + 1]):
+            done += nnb[i] + 1
+        ends[k] = total
+        work[k] = done
     members = np.empty(total, np.uint64)   # unsigned, as neighbour_list's rows
     t = 0
     for s in ids:
@@ -180,17 +192,25 @@ def phase_members(stripes, phase, groups):
     starts = np.empty(groups + 1, np.int64)
     starts[0] = 0
     for g in range(1, groups):
-        k = np.searchsorted(ends, total * g / groups)
-        starts[g] = ends[k] if k < len(ends) else total
+        target = done * g / groups
+        k = np.searchsorted(work, target)   # the first stripe that ends at or past it
+        if k > 0 and (k == len(work) or target - work[k - 1] < work[k] - target):
+            k -= 1                           # the bound before that stripe is nearer
+        starts[g] = max(ends[k] if k < len(ends) else total, starts[g - 1])
     starts[groups] = total
     return members, starts
 
 
-@pjit
 def closest_pair(x, nbr, nnb):
     """(i, j, distance [m]) of the closest listed pair; (-1, -1, inf) when none. A full
     list gives each pair twice, which changes nothing here."""
-    n, dim = x.shape
+    return _closest_pair(x, nbr, nnb, axes(x))
+
+
+@pjit
+def _closest_pair(x, nbr, nnb, axes):
+    n = x.shape[0]
+    dim = len(axes)   # jit.axes
     best = np.full(n, math.inf)
     partner = np.full(n, -1, np.int64)
     for i in prange(n):

@@ -209,8 +209,9 @@ class Solver:
         start = pt.copy()
         self.rates()
         if self.num.strain_free_speed == "bulk":
-            mark_strain_free(pt.x, pt.mat, self.nbr, self.nnb, self.table, self.own_gradient,
-                             self.options.correct, self.h, self.strain_free)
+            mark_strain_free(pt.x, pt.mat, Neighbours(self.nbr, self.nnb, self.stripes),
+                             self.table, self.own_gradient, self.options.correct, self.h,
+                             self.strain_free)
         dt, who, crit = time_step(pt.v, self.acc, pt.rho, pt.c, pt.mat, pt.kinematic,
                                   self.strain_free, self.table, self.h, self.num.cfl,
                                   self.num.cfl_acceleration)

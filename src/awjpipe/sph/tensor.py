@@ -2,7 +2,9 @@
 `prange`: principal values of a symmetric 2x2 tensor, the cyclic Jacobi eigensolver
 for a symmetric 3x3 one (e.g. Golub and Van Loan, *Matrix Computations*, sec. 8.5),
 and in-place updates of the (N, 3, 3) tensor fields: outer products, the identity and
-the inverse of a symmetric tensor by cofactors.
+the inverse of a symmetric tensor by cofactors. The pair pass holds i's velocity
+gradient, which it sums over i's row, as a 9-tuple (load, outer_added, store) that numba
+keeps in registers.
 """
 
 import math
@@ -53,9 +55,39 @@ def symmetric_eigen3(a, vec):
                 vec[k, qq] = sn * vkp + cs * vkq
 
 
+@njit(inline="always")
+def load(T, i, dim):
+    """T_i as a 9-tuple, row by row; in 2D only its 2 x 2 block (the rest 0)."""
+    if dim == 2:
+        return T[i, 0, 0], T[i, 0, 1], 0.0, T[i, 1, 0], T[i, 1, 1], 0.0, 0.0, 0.0, 0.0
+    return (T[i, 0, 0], T[i, 0, 1], T[i, 0, 2], T[i, 1, 0], T[i, 1, 1], T[i, 1, 2],
+            T[i, 2, 0], T[i, 2, 1], T[i, 2, 2])
+
+
+@njit(inline="always")
+def store(T, i, t, dim):
+    """T_i = the 9-tuple t; in 2D only the 2 x 2 block."""
+    T[i, 0, 0], T[i, 0, 1], T[i, 1, 0], T[i, 1, 1] = t[0], t[1], t[3], t[4]
+    if dim == 3:
+        T[i, 0, 2], T[i, 1, 2], T[i, 2, 0], T[i, 2, 1], T[i, 2, 2] = t[2], t[5], t[6], t[7], t[8]
+
+
+@njit(inline="always")
+def outer_added(t, g, a0, a1, a2, b0, b1, b2, dim):
+    """The 9-tuple t + g a (x) b over the first `dim` components."""
+    if dim == 2:
+        return (t[0] + g * a0 * b0, t[1] + g * a0 * b1, t[2], t[3] + g * a1 * b0,
+                t[4] + g * a1 * b1, t[5], t[6], t[7], t[8])
+    return (t[0] + g * a0 * b0, t[1] + g * a0 * b1, t[2] + g * a0 * b2,
+            t[3] + g * a1 * b0, t[4] + g * a1 * b1, t[5] + g * a1 * b2,
+            t[6] + g * a2 * b0, t[7] + g * a2 * b1, t[8] + g * a2 * b2)
+
+
 @njit
 def add_outer(T, i, g, a0, a1, a2, b0, b1, b2, dim):
-    """T_i += g a (x) b over the first `dim` components."""
+    """T_i += g a (x) b over the first `dim` components: outer_added's sums, in memory.
+    (As store(T, i, outer_added(load(T, i, dim), ...)), the AWJ pre-pass counted 4 % more
+    instructions.)"""
     T[i, 0, 0] += g * a0 * b0
     T[i, 0, 1] += g * a0 * b1
     T[i, 1, 0] += g * a1 * b0

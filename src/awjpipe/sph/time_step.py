@@ -15,36 +15,52 @@ material), and with sph.gradient_correction wherever its own particles do not sp
 
 import math
 
-from awjpipe.jit import njit
+import numba
+
+from awjpipe.jit import axes, njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.sph.kernels import SUPPORT
+from awjpipe.sph.neighbours import phase_members
 
 
-@njit
-def mark_strain_free(x, mat, nbr, nnb, table, own_gradient, correct, h, out):
+def mark_strain_free(x, mat, nb, table, own_gradient, correct, h, out):
     """out[i] = True for a solid particle whose L is zero by construction; own_gradient
     and correct as the last rates evaluation left them (fields.Gradients,
-    sph.gradient_correction). nbr may list each pair once (the solver's half list)."""
-    n, dim = x.shape
+    sph.gradient_correction); nb the solver's half list and its stripes
+    (fields.Neighbours)."""
+    _mark_strain_free(x, mat, nb.nbr, nb.nnb, nb.stripes, table, own_gradient, correct, h, out,
+                      numba.get_num_threads(), axes(x))
+
+
+@pjit
+def _mark_strain_free(x, mat, nbr, nnb, stripes, table, own_gradient, correct, h, out, groups,
+                      axes):
+    n = x.shape[0]
+    dim = len(axes)   # jit.axes
     radius2 = (SUPPORT * h) ** 2
-    for i in range(n):
+    for i in prange(n):
         solid = table[mat[i], P.STRENGTH] != P.STRENGTH_NONE
         out[i] = solid and (not own_gradient[i] if correct else True)
     if correct:
         return
     # without the correction, a solid with a particle of its own material in its support
-    # resolves strain; a listed pair of one material clears both
-    for i in range(n):
-        for k in range(nnb[i]):
-            j = nbr[i, k]
-            if mat[j] != mat[i] or not (out[i] or out[j]):
-                continue
-            r2 = 0.0
-            for d in range(dim):
-                r2 += (x[i, d] - x[j, d]) ** 2
-            if r2 < radius2:
-                out[i] = False
-                out[j] = False
+    # resolves strain; a listed pair of one material clears both. The stripes in two
+    # phases, as in equations.pair_rates, so that no two threads write one particle.
+    for phase in range(2):
+        members, starts = phase_members(stripes, nnb, phase, groups)
+        for g in prange(groups):
+            for t in range(starts[g], starts[g + 1]):
+                i = members[t]
+                for k in range(nnb[i]):
+                    j = nbr[i, k]
+                    if mat[j] != mat[i] or not (out[i] or out[j]):
+                        continue
+                    r2 = 0.0
+                    for d in range(dim):
+                        r2 += (x[i, d] - x[j, d]) ** 2
+                    if r2 < radius2:
+                        out[i] = False
+                        out[j] = False
 
 
 # a pass of its own: with the neighbour scan inlined in this loop it took 8x as long
