@@ -13,6 +13,9 @@ its resolved config and the throughput measured on the AWJ runs (docs/performanc
 - wall time: particles x steps / the measured particle-steps per second of the
   dimension, divided on 2 or more threads by the measured 1->2 thread speed-up (0.76 in
   2D, where the second thread loses, and 1.81 in 3D; nothing past two was measured);
+- the time limit: twice the wall time, at least MIN_RUNTIME_MIN, which also covers the
+  kernels' compile on a cold numba cache (run.json's first_step_s: 42-61 s in the test
+  DAG's runs from cold, 2026-12-17);
 - memory: a base for Python, numba and the I/O plus bytes per particle measured by
   benchmarks/scaling.py, doubled for headroom.
 

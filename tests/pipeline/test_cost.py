@@ -29,7 +29,12 @@ def test_the_estimate_covers_the_runs_it_plans_for(pipeline):
         elif cfg["scene"]["impacts"] == 1:
             assert 0.75 * run["steps"] <= est["steps"] <= run["steps"], (path, est)
         assert est["particles"] >= run["particles"], (path, est)   # an upper bound
-        assert est["runtime_min"] * 60 >= 10 * run["wall_time_s"]
+        # the estimate models the stepping, with a margin of 10; the first step also
+        # compiles the kernels on a cold numba cache (up to a minute for the 3D run, where
+        # the 2D runs have not compiled its dimension), which the 10-min minimum covers
+        first = run["first_step_s"]
+        assert 0 < first <= run["wall_time_s"], path
+        assert est["runtime_min"] * 60 >= 10 * (run["wall_time_s"] - first) + first, path
 
 
 def test_strain_free_grains_at_their_bulk_speed_take_fewer_steps():

@@ -56,6 +56,7 @@ def metric(measured, target, unit, tolerance):
 def run_summary(solver, wall_time):
     dts = sorted(solver.dt_history) or [0.0]
     return {"steps": solver.steps, "simulated_time_s": solver.t, "wall_time_s": wall_time,
+            "first_step_s": solver.first_step_s,
             "particles": solver.particles.n, "threads": numba.get_num_threads(),
             "dt_min_s": dts[0], "dt_max_s": dts[-1],
             "dt_median_s": dts[len(dts) // 2], "dt_limited_by": dict(solver.dt_limiter_counts)}

@@ -173,22 +173,18 @@ def phase_members(stripes, nnb, phase, groups):
     elastic block of 2e4 particles gave one thread 16 % more pairs than the other.
     Which thread takes a stripe does not change the order of any particle's sums."""
     ids = np.arange(phase, len(stripes) - 1, 2)
-    ends = np.empty(len(ids), np.int64)   # members up to each stripe's end
-    work = np.empty(len(ids), np.int64)   # and work
-    total = 0
+    ends = np.cumsum(stripes[ids + 1] - stripes[ids])   # members up to each stripe's end
+    total = ends[-1] if len(ends) > 0 else 0
+    members = np.empty(total, np.uint64)   # unsigned, as neighbour_list's rows
+    work = np.empty(len(ids), np.int64)    # and work up to each stripe's end
+    t = 0
     done = 0
     for k in range(len(ids)):
-        total += stripes[ids[k] + 1] - stripes[ids[k]]
         for i in range(stripes[ids[k]], stripes[ids[k] + 1]):
-            done += nnb[i] + 1
-        ends[k] = total
-        work[k] = done
-    members = np.empty(total, np.uint64)   # unsigned, as neighbour_list's rows
-    t = 0
-    for s in ids:
-        for i in range(stripes[s], stripes[s + 1]):
             members[t] = i
+            done += nnb[i] + 1
             t += 1
+        work[k] = done
     starts = np.empty(groups + 1, np.int64)
     starts[0] = 0
     for g in range(1, groups):

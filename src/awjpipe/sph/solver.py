@@ -17,6 +17,7 @@ state at the start of that step (the last good one) is restored and handed to th
 """
 
 import math
+import time
 
 import numba
 import numpy as np
@@ -100,6 +101,7 @@ class Solver:
         self.t = 0.0
         self.steps = 0
         self.particle_steps = 0
+        self.first_step_s = None   # wall time of step 1 [s]: it compiles or loads the kernels
         # heat booked from the artificial viscosity and the artificial stress [J] (J/m in 2D)
         self.viscous_dissipation = 0.0
         self.artificial_stress_work = 0.0
@@ -203,6 +205,14 @@ class Solver:
 
     def step(self, dt_max=math.inf):
         """Advance one step (at most dt_max); returns the step taken [s]."""
+        if self.first_step_s is not None:
+            return self._step(dt_max)
+        wall0 = time.perf_counter()
+        dt = self._step(dt_max)
+        self.first_step_s = time.perf_counter() - wall0
+        return dt
+
+    def _step(self, dt_max):
         if self._neighbours_stale():
             self._build_neighbours()
         pt = self.particles
