@@ -179,6 +179,8 @@ def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
 @pytest.mark.slow
 def test_default_dry_run_lists_every_target(tmp_path):
     text = snakemake("all", "-n", "--config", f"out={tmp_path}")
+    # the local defaults are read: they keep the scheduler from waking every second
+    assert "Using workflow specific profile profiles/default" in text
     jobs = planned_jobs(text)
     assert jobs["simulate"] == 5 and jobs["verify"] == 7 and jobs["setup"] == 5
     # the impact library: 6 angles x 3 speeds x 3 seeds, 2 sizes x 3 angles, 3 sequences
