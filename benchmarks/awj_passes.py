@@ -35,6 +35,15 @@ OVERRIDES = ["case=B", "fidelity=standard", "scene.angle=60"]
 DURATION = 3e-7
 
 
+def state_overrides(name):
+    """The overrides of a named state: "awj", the one profiled here, or "rings",
+    awjpipe's side of the rings pair of benchmarks/vs_pysph.py."""
+    if name == "awj":
+        return [*OVERRIDES, f"fidelity.duration={DURATION}"]
+    from vs_pysph import AWJPIPE_PROBLEMS
+    return AWJPIPE_PROBLEMS[name]
+
+
 def solver_after(overrides):
     """(solver, wall time of the run [s]) of an AWJ run with `overrides`."""
     kept = {}

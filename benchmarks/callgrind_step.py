@@ -12,12 +12,14 @@ particle-step, and the exponent of instructions per step against N.
 
     python benchmarks/callgrind_step.py [--sizes 1e3 1e4 1e5] [--dims 2 3] [--steps 10]
     python benchmarks/callgrind_step.py --awj [--steps 10]
+    python benchmarks/callgrind_step.py --rings [--steps 4]
 
 With --awj the counts are those of the AWJ state of benchmarks/awj_passes.py (case B,
 standard fidelity, 60 deg, at 0.3 us), for each pass of a step that benchmark times and
 for the step: a native run reaches the state and pickles the particles, materials,
 spacing and numerics; the run under valgrind builds a solver from them (the native run
-takes about 45 s; under valgrind it would take an hour).
+takes about 45 s; under valgrind it would take an hour). --rings does the same for
+awjpipe's side of the `rings` pair of benchmarks/vs_pysph.py (17 608 particles).
 
 Under valgrind the CPU looks different to LLVM, so numba would miss its cache and
 compile inside valgrind (more than 10 min for the first, 1e3-particle, run). Both the
@@ -59,14 +61,14 @@ def block_solver(dim, size):
     return Solver(pt, mats, DX, Numerics(threads=1))
 
 
-def awj_solver(state):
-    """A solver at the AWJ state of benchmarks/awj_passes.py. The first call runs the
-    scene there natively and pickles what a Solver is built from to `state`; later calls
+def state_solver(name, state):
+    """A solver at the state `name` (awj_passes.state_overrides). The first call runs the scene
+    there natively and pickles what a Solver is built from to `state`; later calls
     build the solver from that file."""
     from awjpipe.sph.solver import Solver
     if not state.exists():
-        from awj_passes import DURATION, OVERRIDES, solver_after
-        s, _ = solver_after([*OVERRIDES, f"fidelity.duration={DURATION}"])
+        from awj_passes import solver_after, state_overrides
+        s, _ = solver_after(state_overrides(name))
         state.write_bytes(pickle.dumps((s.particles, s.materials, s.dx, s.num)))
     return Solver(*pickle.loads(state.read_bytes()))
 
@@ -99,7 +101,7 @@ def instructions_per_call(solver_args, steps):
     callgrind, two for each call; `solver_args` picks the solver on this script's
     command line."""
     one_run = [sys.executable, __file__, *solver_args, "--steps", str(steps), "--counted"]
-    # the native run fills numba's cache (and with --awj-state writes the state)
+    # the native run fills numba's cache (and with --state-file writes the state)
     subprocess.run([*one_run, "0"], check=True, capture_output=True, env=ENV)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
@@ -126,33 +128,36 @@ def main():
     ap.add_argument("--sizes", type=float, nargs="+", default=[1e3, 1e4, 1e5])
     ap.add_argument("--dims", type=int, nargs="+", default=[2, 3])
     ap.add_argument("--steps", type=int, default=10)
-    ap.add_argument("--awj", action="store_true",
-                    help="count the steps of the AWJ state of benchmarks/awj_passes.py")
+    ap.add_argument("--awj", action="store_const", const="awj", dest="state",
+                    help="count the passes of the AWJ state of benchmarks/awj_passes.py")
+    ap.add_argument("--rings", action="store_const", const="rings", dest="state",
+                    help="count the passes of awjpipe's rings of benchmarks/vs_pysph.py")
     ap.add_argument("--block", type=int, nargs=2, help=argparse.SUPPRESS)      # dim, size
-    ap.add_argument("--awj-state", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--state-file", type=Path, help=argparse.SUPPRESS)
     ap.add_argument("--counted", type=int, help=argparse.SUPPRESS)
     ap.add_argument("--out", type=Path, default=REPO / "results/benchmarks/callgrind_step.json")
     args = ap.parse_args()
     sys.path.insert(0, str(REPO / "benchmarks"))
     if args.counted is not None:
-        if args.awj_state:
+        if args.state_file:
             from awj_passes import step_passes
-            solver = awj_solver(args.awj_state)
+            solver = state_solver(args.state, args.state_file)
             calls = step_passes(solver)
         else:
             solver = block_solver(*args.block)
             calls = {"step": solver.step}
         one(solver, calls, args.steps, counted=bool(args.counted))
         return 0
-    if args.awj:
+    if args.state:
         with tempfile.TemporaryDirectory() as tmp:
             counts, n = instructions_per_call(
-                ["--awj-state", str(Path(tmp) / "awj_state.pickle")], args.steps)
-        print(f"AWJ state, {n} particles: instructions per call (per particle)")
+                [f"--{args.state}", "--state-file", str(Path(tmp) / "state.pickle")],
+                args.steps)
+        print(f"{args.state} state, {n} particles: instructions per call (per particle)")
         for name, count in counts.items():
             print(f"  {name:38s} {count:11.4g} ({count / n:7.0f})")
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps({"steps": args.steps, "awj": {
+        args.out.write_text(json.dumps({"steps": args.steps, args.state: {
             "particles": n, "instructions_per_call": counts}}, indent=1))
         return 0
     rows = []

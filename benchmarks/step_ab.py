@@ -1,18 +1,23 @@
-"""The AWJ step of two source trees of awjpipe, timed in turns: a wall-time comparison
+"""The step of two source trees of awjpipe, timed in turns: a wall-time comparison
 that holds on a shared machine whose speed drifts within a minute.
 
-Each tree gets a worker process that reaches the AWJ state of benchmarks/awj_passes.py
-with its own code (both workers at once, untimed), then waits. The workers then
-take turns: in each round one runs `--steps` steps, timed, then the other, in an order
-that alternates between rounds, while the other sleeps. A round's ratio compares the
-two trees within a few hundred milliseconds of each other, so the drift cancels in it;
-the report is the median and the quartiles of the ratios, and each tree's median step.
+Each tree gets a worker process that reaches a state of benchmarks/awj_passes.py (the
+AWJ state it profiles, or with --state rings awjpipe's side of the rings pair of
+benchmarks/vs_pysph.py) with its own code (both workers at once, untimed), then waits.
+The workers then take turns: in each round one runs `--steps` steps, timed, then the
+other, in an order that alternates between rounds, while the other sleeps. A round's
+ratio compares the two trees within a few hundred milliseconds of each other, so the
+drift cancels in it; the report is the median and the quartiles of the ratios, and each
+tree's median step.
 
     python benchmarks/step_ab.py OLD_TREE NEW_TREE [--rounds 40] [--steps 10]
+        [--state awj|rings] [--threads 1]
 
 A tree is a checkout of this repository (e.g. `git worktree add /tmp/old COMMIT`); its
-package is imported from TREE/src, on one thread, and reaches the state through this
-checkout's benchmarks/awj_passes.py (5da93b9 and later have what that imports).
+package is imported from TREE/src, on --threads numba threads, and reaches the state
+through this checkout's benchmarks/awj_passes.py (5da93b9 and later have what that
+imports). With two threads the workers' sleeping OpenMP threads stay asleep while the
+other side runs (awjpipe's OMP_WAIT_POLICY=PASSIVE), so the turns do not overlap.
 """
 
 import argparse
@@ -28,8 +33,8 @@ from pathlib import Path
 WORKER = r"""
 import sys, time
 sys.path.insert(0, sys.argv[1])
-from awj_passes import DURATION, OVERRIDES, solver_after
-solver, _ = solver_after([*OVERRIDES, f"fidelity.duration={DURATION}"])
+from awj_passes import solver_after, state_overrides
+solver, _ = solver_after(state_overrides(sys.argv[2]))
 print("ready", solver.particles.n, flush=True)
 for line in sys.stdin:
     steps = int(line)
@@ -40,11 +45,11 @@ for line in sys.stdin:
 """
 
 
-def worker(tree):
+def worker(tree, state, threads):
     tree = Path(tree).resolve()
-    env = {**os.environ, "PYTHONPATH": str(tree / "src"), "NUMBA_NUM_THREADS": "1",
+    env = {**os.environ, "PYTHONPATH": str(tree / "src"), "NUMBA_NUM_THREADS": str(threads),
            "OPENBLAS_NUM_THREADS": "1", "PYTHONWARNINGS": "ignore"}
-    return subprocess.Popen([sys.executable, "-c", WORKER, str(Path(__file__).parent)],
+    return subprocess.Popen([sys.executable, "-c", WORKER, str(Path(__file__).parent), state],
                             cwd=tree, env=env, text=True, stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
 
@@ -62,14 +67,17 @@ def main():
     ap.add_argument("new", help="source tree B")
     ap.add_argument("--rounds", type=int, default=40)
     ap.add_argument("--steps", type=int, default=10, help="steps per turn")
+    ap.add_argument("--state", choices=["awj", "rings"], default="awj")
+    ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("results/benchmarks/step_ab.json"))
     args = ap.parse_args()
-    procs = [worker(args.old), worker(args.new)]
+    procs = [worker(args.old, args.state, args.threads),
+             worker(args.new, args.state, args.threads)]
     counts = []
     for tree, proc in zip((args.old, args.new), procs):
         words = proc.stdout.readline().split()
         if not words or words[0] != "ready":
-            raise SystemExit(f"{tree}: the worker did not reach the AWJ state")
+            raise SystemExit(f"{tree}: the worker did not reach the {args.state} state")
         counts.append(int(words[1]))
     times = ([], [])
     for r in range(args.rounds):
@@ -82,14 +90,16 @@ def main():
         proc.wait()
     ratios = sorted(a / b for a, b in zip(*times))
     q1, median, q3 = statistics.quantiles(ratios, n=4)
-    result = {"old": str(args.old), "new": str(args.new), "particles": counts,
+    result = {"old": str(args.old), "new": str(args.new), "state": args.state,
+              "threads": args.threads, "particles": counts,
               "rounds": args.rounds, "steps_per_turn": args.steps,
               "median_step_ms": [1e3 * statistics.median(t) for t in times],
               "ratio_median": median, "ratio_quartiles": [q1, q3]}
     print(f"particles {counts[0]} / {counts[1]}; median step "
           f"{result['median_step_ms'][0]:.2f} / {result['median_step_ms'][1]:.2f} ms; "
           f"old / new per round: median {median:.3f} (quartiles {q1:.3f}-{q3:.3f}), "
-          f"{args.rounds} rounds of {args.steps} steps")
+          f"{args.rounds} rounds of {args.steps} steps ({args.state}, {args.threads} "
+          f"thread{'s' if args.threads > 1 else ''})")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=1))
     return 0

@@ -98,6 +98,12 @@ PYSPH_DRIVER = textwrap.dedent("""
     print("RESULT " + json.dumps(timing))
 """)
 
+# awjpipe's side of each pair, run briefly before the timed steps
+AWJPIPE_PROBLEMS = {
+    "rings": ["scene=rings", "scene.dx=5.0e-4", "sph.hdx=1.5", "scene.duration=1.0e-7"],
+    "awj": ["case=B", "fidelity=standard", "fidelity.block_depth=3.0e-4",
+            "fidelity.duration=5.0e-8"]}
+
 # Runs in this environment: the same problem through awjpipe's solver.
 AWJPIPE_DRIVER = textwrap.dedent("""
     import json, sys, time, warnings
@@ -105,12 +111,10 @@ AWJPIPE_DRIVER = textwrap.dedent("""
     sys.path.insert(0, "benchmarks")
     from awj_passes import solver_after
 
+    from vs_pysph import AWJPIPE_PROBLEMS
+
     scene, steps = sys.argv[1], int(sys.argv[2])
-    overrides = {"rings": ["scene=rings", "scene.dx=5.0e-4", "sph.hdx=1.5",
-                           "scene.duration=1.0e-7"],
-                 "awj": ["case=B", "fidelity=standard", "fidelity.block_depth=3.0e-4",
-                         "fidelity.duration=5.0e-8"]}[scene]
-    solver, first = solver_after(overrides)   # a short run: compile or cache load
+    solver, first = solver_after(AWJPIPE_PROBLEMS[scene])   # a short run: compile or cache load
     t0 = time.perf_counter()
     for _ in range(steps):
         solver.step()
