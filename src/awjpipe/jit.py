@@ -62,3 +62,10 @@ def axes(x):
     is a run-time number; in 2D the AWJ step then counted 8 % more instructions,
     docs/performance.md.)"""
     return (0,) * x.shape[1]
+
+
+def flag(on):
+    """(0,) for True, () for False: a switch whose value is part of a kernel's numba type,
+    as `axes` is, so the kernel is compiled once each way and the branches it settles
+    fold away with the arrays they read."""
+    return (0,) if on else ()

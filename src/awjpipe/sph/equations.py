@@ -85,12 +85,15 @@ def pair_rates(state, nb, table, opt, grad, out):
 def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairState
                nbr, nnb, stripes, table,                          # fields.Neighbours, table
                kid, h, av_alpha, av_beta, av_interface, w_dx, as_exp, correct, hourglass,
-               given, with_colour,                                # fields.pair_options
+               given, with_colour, plain,                         # fields.pair_options
                minv, L, own_gradient, colour, fill,               # fields.Gradients
                drho, acc, de, de_visc, de_art,                    # fields.Rates
                groups, axes):                                     # runs a phase splits into;
     n = x.shape[0]                                                # jit.axes
     dim = len(axes)
+    plain_numerics = len(plain) == 1   # known when compiled (jit.flag): its terms fold away
+    if plain_numerics:
+        correct, given, hourglass, av_interface = False, False, 0.0, INTERFACE_PAIR
     inv_h = 1.0 / h
     w_norm = norm(kid, h, dim)
     f_norm = w_norm * inv_h * inv_h
@@ -119,7 +122,7 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                 mi = mat[i]
                 solid_i = solid[i]
                 as_i = table[mi, P.ART_STRESS] > 0.0
-                delta = table[mi, P.DIFFUSION]
+                delta = 0.0 if plain_numerics else table[mi, P.DIFFUSION]
                 xi0, xi1 = x[i, 0], x[i, 1]
                 vi0, vi1 = v[i, 0], v[i, 1]
                 xi2 = x[i, 2] if dim == 3 else 0.0
@@ -170,8 +173,9 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
                     # seen from j, x_ji = -x_ij, v_ji = -v_ij and its direction -b_j
                     div_i += continuity_pair(own_i, contact, vol_j, vr, dv0, dv1, dv2,
                                              bi0, bi1, bi2, F)
-                    div[j] += continuity_pair(own_gradient[j], contact, vol_i, vr, dv0, dv1, dv2,
-                                              bj0, bj1, bj2, F)
+                    # own_gradient is set only by the pre-pass
+                    div[j] += continuity_pair(given and own_gradient[j], contact, vol_i, vr, dv0,
+                                              dv1, dv2, bj0, bj1, bj2, F)
                     # the viscosity pushes along u, on the approach vr_av (the same seen from j)
                     u0, u1, u2, vr_av = dx0, dx1, dx2, vr
                     if solid_i != solid_j and av_interface != INTERFACE_PAIR:

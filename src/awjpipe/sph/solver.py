@@ -96,7 +96,8 @@ class Solver:
             self.kid, self.h, numerics.av_alpha, numerics.av_beta, interface, self.w_dx,
             numerics.artificial_stress_exponent, numerics.gradient_correction,
             numerics.hourglass,
-            numerics.gradient_correction or numerics.hourglass > 0.0 or with_colour, with_colour)
+            numerics.gradient_correction or numerics.hourglass > 0.0 or with_colour, with_colour,
+            bool((self.table[:, P.DIFFUSION] > 0.0).any()))
         self.on_failure = on_failure
         self.t = 0.0
         self.steps = 0
