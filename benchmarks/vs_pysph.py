@@ -5,6 +5,8 @@ spline, hdx 1.5, dx 0.5 mm) against awjpipe's `rings` scene with `scene.dx=5.0e-
 sph.hdx=1.5`, both run for the same number of steps. Both integrators evaluate the
 right-hand side twice a step (PySPH's PECIntegrator; awjpipe's predictor-corrector),
 so the throughput is quoted per right-hand-side evaluation: particles x steps x 2 / s.
+The ratio is given twice: of the two codes' medians, and the median of each repeat's
+ratio (its two runs follow each other, so the machine's drift cancels in it).
 
 Pair 2, not the same physics: PySPH's `solid_mech/impact` example (a steel ball into an
 aluminium plate: Mie-Grüneisen, von Mises plasticity, artificial viscosity and stress)
@@ -190,11 +192,20 @@ def main():
                                            if r["pair"] == pair and r["code"] == name
                                            and r["threads"] == threads)
                    for name in ("pysph", "awjpipe")}
+            # each repeat's two runs follow each other, so the drift cancels in their ratio
+            paired = sorted(
+                by["awjpipe"] / by["pysph"] for by in (
+                    {r["code"]: r["particle_rhs_per_s"] for r in rows if r["pair"] == pair
+                     and r["threads"] == threads and r["repeat"] == rep}
+                    for rep in range(args.repeats)))
             summary.append({"pair": pair, "threads": threads, **med,
-                            "ratio": med["awjpipe"] / med["pysph"]})
+                            "ratio": med["awjpipe"] / med["pysph"],
+                            "paired_ratio_median": statistics.median(paired),
+                            "paired_ratios": paired})
             print(f"{pair:7s} threads={threads}: PySPH {med['pysph']:.3g}, awjpipe "
                   f"{med['awjpipe']:.3g} particle-RHS/s (median of {args.repeats}); "
-                  f"awjpipe/PySPH {med['awjpipe'] / med['pysph']:.2f}")
+                  f"awjpipe/PySPH {med['awjpipe'] / med['pysph']:.2f}; per repeat "
+                  f"{statistics.median(paired):.2f} (median; {paired[0]:.2f}-{paired[-1]:.2f})")
     print("first run (compile, or load from cache), s: "
           + ", ".join(f"{k} {v:.1f}" for k, v in compile_s.items()))
     from awjpipe.io.atomic import write_json
