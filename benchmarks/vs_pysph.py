@@ -6,14 +6,18 @@ sph.hdx=1.5`, both run for the same number of steps. Both integrators evaluate t
 right-hand side twice a step (PySPH's PECIntegrator; awjpipe's predictor-corrector),
 so the throughput is quoted per right-hand-side evaluation: particles x steps x 2 / s.
 The ratio is given twice: of the two codes' medians, and the median of each repeat's
-ratio (its two runs follow each other, so the machine's drift cancels in it).
+ratio (its runs follow each other, so the machine's drift cancels in it).
+
+On 2 threads awjpipe runs twice a repeat: as it comes, its idle workers asleep at once
+(OMP_WAIT_POLICY=PASSIVE, src/awjpipe/jit.py), and as `awjpipe_spin`, with
+GOMP_SPINCOUNT=300000, so that they spin first as PySPH's do (libgomp's default).
 
 Pair 2, not the same physics: PySPH's `solid_mech/impact` example (a steel ball into an
 aluminium plate: Mie-Grüneisen, von Mises plasticity, artificial viscosity and stress)
-against awjpipe's AWJ scene at `fidelity=standard fidelity.block_depth=3.0e-4` (water and grains on a JH-2 coating:
-Mie-Grüneisen, JH-2, artificial viscosity and stress, kernel correction). It is the
-cost of one step with an EOS, strength and artificial viscosity at a similar particle
-count, nothing more.
+against awjpipe's AWJ scene at `fidelity=standard fidelity.block_depth=3.0e-4` (water
+and grains on a JH-2 coating: Mie-Grüneisen, JH-2, artificial viscosity and stress,
+kernel correction). It is the cost of one step with an EOS, strength and artificial
+viscosity at a similar particle count, nothing more.
 
 Each side runs in its own process per repeat, on 1 and 2 threads (OMP_NUM_THREADS for
 PySPH's OpenMP build, NUMBA_NUM_THREADS for awjpipe). Compile time is excluded: each
@@ -100,6 +104,10 @@ PYSPH_DRIVER = textwrap.dedent("""
     print("RESULT " + json.dumps(timing))
 """)
 
+# awjpipe's workers as PySPH's OpenMP runs them, spinning before they sleep (libgomp's
+# default; awjpipe's own is to sleep at once, src/awjpipe/jit.py)
+SPIN = {"GOMP_SPINCOUNT": "300000"}
+
 # awjpipe's side of each pair, run briefly before the timed steps
 AWJPIPE_PROBLEMS = {
     "rings": ["scene=rings", "scene.dx=5.0e-4", "sph.hdx=1.5", "scene.duration=1.0e-7"],
@@ -138,8 +146,9 @@ def ensure_pysph(venv):
     return python
 
 
-def run_driver(python, code, args, threads):
-    env = {**os.environ, "OMP_NUM_THREADS": str(threads), "NUMBA_NUM_THREADS": str(threads)}
+def run_driver(python, code, args, threads, extra_env=None):
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads), "NUMBA_NUM_THREADS": str(threads),
+           **(extra_env or {})}
     proc = subprocess.run([python, "-c", code, *map(str, args)], capture_output=True,
                           text=True, env=env, cwd=REPO)
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("RESULT ")]
@@ -150,6 +159,33 @@ def run_driver(python, code, args, threads):
 
 def per_rhs(result):
     return 2 * result["particles"] * result["steps"] / result["solve_s"]
+
+
+def pair_summary(rows, pair, threads, repeats):
+    """The medians of each code's runs of `pair` on `threads`, their ratio to PySPH's, and
+    the median of each repeat's ratio: a repeat's runs follow each other, so the
+    machine's drift cancels in it."""
+    runs = [r for r in rows if r["pair"] == pair and r["threads"] == threads]
+    codes = [c for c in ("pysph", "awjpipe", "awjpipe_spin")
+             if any(r["code"] == c for r in runs)]
+    out = {"pair": pair, "threads": threads}
+    for code in codes:
+        out[code] = statistics.median(r["particle_rhs_per_s"] for r in runs
+                                      if r["code"] == code)
+    for code, key in (("awjpipe", ""), ("awjpipe_spin", "spin_")):
+        if code not in codes:
+            continue
+        by_repeat = [{r["code"]: r["particle_rhs_per_s"] for r in runs if r["repeat"] == rep}
+                     for rep in range(repeats)]
+        paired = sorted(by[code] / by["pysph"] for by in by_repeat)
+        out.update({f"{key}ratio": out[code] / out["pysph"],
+                    f"{key}paired_ratio_median": statistics.median(paired),
+                    f"{key}paired_ratios": paired})
+        print(f"{pair:7s} threads={threads}: PySPH {out['pysph']:.3g}, {code} {out[code]:.3g} "
+              f"particle-RHS/s (median of {repeats}); {code}/PySPH {out[f'{key}ratio']:.2f}; "
+              f"per repeat {statistics.median(paired):.2f} (median; {paired[0]:.2f}-"
+              f"{paired[-1]:.2f})")
+    return out
 
 
 def main():
@@ -165,47 +201,33 @@ def main():
     pysph = ensure_pysph(args.venv.resolve())
     work = args.out.resolve().parent / "vs_pysph"
     work.mkdir(parents=True, exist_ok=True)
-    sides = {"rings": (("pysph", pysph, PYSPH_DRIVER, "rings"),
-                       ("awjpipe", sys.executable, AWJPIPE_DRIVER, "rings")),
-             "impact": (("pysph", pysph, PYSPH_DRIVER, "impact"),
-                        ("awjpipe", sys.executable, AWJPIPE_DRIVER, "awj"))}
+    sides = {pair: (("pysph", pysph, PYSPH_DRIVER, pysph_problem, {}),
+                    ("awjpipe", sys.executable, AWJPIPE_DRIVER, problem, {}),
+                    ("awjpipe_spin", sys.executable, AWJPIPE_DRIVER, problem, SPIN))
+             for pair, pysph_problem, problem in (("rings", "rings", "rings"),
+                                                  ("impact", "impact", "awj"))}
     rows, compile_s = [], {}
     for pair in args.pairs:
-        for name, python, code, problem in sides[pair]:   # compile once, untimed
+        for name, python, code, problem, _ in sides[pair][:2]:   # compile once, untimed
             t0 = time.perf_counter()
             run_driver(python, code, [problem, 2, work / f"{name}_{problem}"], 1)
             compile_s[f"{pair}/{name}"] = time.perf_counter() - t0
         for rep in range(args.repeats):
             for threads in args.threads:
-                for name, python, code, problem in sides[pair]:
+                for name, python, code, problem, env in sides[pair]:
+                    if env and threads == 1:
+                        continue   # no workers to wait
                     r = run_driver(python, code, [problem, args.steps,
-                                                  work / f"{name}_{problem}"], threads)
+                                                  work / f"awjpipe_{problem}"
+                                                  if env else work / f"{name}_{problem}"],
+                                   threads, env)
                     rows.append({"pair": pair, "code": name, "problem": problem,
                                  "threads": threads, "repeat": rep, **r,
                                  "particle_rhs_per_s": per_rhs(r)})
                     print(f"{pair:7s} {name:8s} threads={threads} n={r['particles']:>6d} "
                           f"steps={r['steps']} particle-RHS/s={per_rhs(r):.3g}", flush=True)
-    summary = []
-    for pair in args.pairs:
-        for threads in args.threads:
-            med = {name: statistics.median(r["particle_rhs_per_s"] for r in rows
-                                           if r["pair"] == pair and r["code"] == name
-                                           and r["threads"] == threads)
-                   for name in ("pysph", "awjpipe")}
-            # each repeat's two runs follow each other, so the drift cancels in their ratio
-            paired = sorted(
-                by["awjpipe"] / by["pysph"] for by in (
-                    {r["code"]: r["particle_rhs_per_s"] for r in rows if r["pair"] == pair
-                     and r["threads"] == threads and r["repeat"] == rep}
-                    for rep in range(args.repeats)))
-            summary.append({"pair": pair, "threads": threads, **med,
-                            "ratio": med["awjpipe"] / med["pysph"],
-                            "paired_ratio_median": statistics.median(paired),
-                            "paired_ratios": paired})
-            print(f"{pair:7s} threads={threads}: PySPH {med['pysph']:.3g}, awjpipe "
-                  f"{med['awjpipe']:.3g} particle-RHS/s (median of {args.repeats}); "
-                  f"awjpipe/PySPH {med['awjpipe'] / med['pysph']:.2f}; per repeat "
-                  f"{statistics.median(paired):.2f} (median; {paired[0]:.2f}-{paired[-1]:.2f})")
+    summary = [pair_summary(rows, pair, threads, args.repeats)
+               for pair in args.pairs for threads in args.threads]
     print("first run (compile, or load from cache), s: "
           + ", ".join(f"{k} {v:.1f}" for k, v in compile_s.items()))
     from awjpipe.io.atomic import write_json

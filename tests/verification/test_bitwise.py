@@ -6,8 +6,10 @@ commit where the pair passes came to evaluate each pair once (2026-12-17): the s
 added in another order, so the last bits changed. A change of physics or numerics changes
 them on purpose: rewrite them in that commit and say so.
 They hold for one machine type: numba compiles for the host CPU, and the libm variant
-can depend on it, so the file records the CPU (as LLVM names it) and numba's version, and
-on another the test is skipped with both named.
+can depend on it, so the file keeps one set of digests for each machine type (the CPU as
+LLVM names it, and numba's version) and `--write` replaces this machine's set only. On a
+machine it has no set for, the test is skipped with the types it has named. Write a new
+machine's set at a commit whose outputs another machine's set has checked.
 """
 
 import hashlib
@@ -47,11 +49,12 @@ def digests(overrides, out):
 
 @pytest.mark.parametrize("name", sorted(RUNS))
 def test_short_awj_run_is_bitwise_unchanged(name, tmp_path):
-    reference = json.loads(REFERENCE.read_text())
-    if reference["machine"] != machine():
-        pytest.skip(f"digests written on {reference['machine']}, this is {machine()}: rewrite "
-                    f"them here at a commit known to be right (--write)")
-    assert digests(RUNS[name], tmp_path) == reference["runs"][name]
+    sets = json.loads(REFERENCE.read_text())["machines"]
+    runs = [s["runs"] for s in sets if s["machine"] == machine()]
+    if not runs:
+        pytest.skip(f"digests written on {[s['machine'] for s in sets]}, this is {machine()}: "
+                    f"write them here at a commit known to be right (--write)")
+    assert digests(RUNS[name], tmp_path) == runs[0][name]
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
@@ -60,5 +63,8 @@ if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     for key, overrides in RUNS.items():
         with TemporaryDirectory() as tmp:
             table[key] = digests(overrides, tmp)
-    REFERENCE.write_text(json.dumps({"machine": machine(), "runs": table}, indent=1,
-                                    sort_keys=True) + "\n")
+    others = [s for s in json.loads(REFERENCE.read_text())["machines"]
+              if s["machine"] != machine()]
+    REFERENCE.write_text(json.dumps({"machines": [*others, {"machine": machine(),
+                                                            "runs": table}]},
+                                    indent=1, sort_keys=True) + "\n")

@@ -40,19 +40,40 @@ def _verdict(ok):
 
 
 def pysph_rows(data):
+    """A row per pair and thread count: awjpipe over PySPH, judged on the median of each
+    repeat's ratio where the benchmark gives it (older runs: the medians' ratio), and on
+    2 threads a reported row for awjpipe's workers spinning as PySPH's do."""
     rows = []
     for s in data["summary"]:
         judged = s["pair"] == "rings" and s["threads"] == 2
+        where = f"{s['pair']}, {s['threads']} thread{'s' if s['threads'] > 1 else ''}"
+        value = s.get("paired_ratio_median", s["ratio"])
         rows.append({
             "benchmark": "vs_pysph", "quantity": "awjpipe / PySPH per right-hand side",
-            "where": f"{s['pair']}, {s['threads']} thread{'s' if s['threads'] > 1 else ''}",
-            "value": s["ratio"], "unit": "",
+            "where": where, "value": value, "unit": "",
             "detail": f"PySPH {s['pysph']:.3g}, awjpipe {s['awjpipe']:.3g} particle-RHS/s, "
-                      f"medians of {data['repeats']}",
+                      f"medians of {data['repeats']}" + _paired_detail(s, ""),
             "target": f">= {RINGS_VS_PYSPH_2_THREADS:g}" if judged else "reported",
-            "verdict": _verdict(s["ratio"] >= RINGS_VS_PYSPH_2_THREADS) if judged
+            "verdict": _verdict(value >= RINGS_VS_PYSPH_2_THREADS) if judged
             else "not judged: the target is for rings on 2 threads"})
+        if "awjpipe_spin" in s:
+            rows.append({
+                "benchmark": "vs_pysph",
+                "quantity": "awjpipe, workers spinning, / PySPH per right-hand side",
+                "where": where, "value": s["spin_paired_ratio_median"], "unit": "",
+                "detail": f"awjpipe {s['awjpipe_spin']:.3g} particle-RHS/s with "
+                          f"GOMP_SPINCOUNT=300000" + _paired_detail(s, "spin_"),
+                "target": "reported",
+                "verdict": "not judged: awjpipe's idle workers sleep unless a user sets it"})
     return rows
+
+
+def _paired_detail(s, key):
+    if f"{key}paired_ratios" not in s:
+        return ""
+    paired = s[f"{key}paired_ratios"]
+    return (f"; per repeat {min(paired):.2f}-{max(paired):.2f}, the medians' ratio "
+            f"{s[f'{key}ratio']:.2f}")
 
 
 def thread_pairs(data):

@@ -54,17 +54,26 @@ def _pysph_panel(ax, data):
         return
     rows = data["summary"]
     x = np.arange(len(rows))
-    ax.bar(x - 0.2, [r["pysph"] for r in rows], 0.4, label="PySPH 1.0b2", color="C7")
-    ax.bar(x + 0.2, [r["awjpipe"] for r in rows], 0.4, label="awjpipe", color="C0")
+    ax.bar(x - 0.27, [r["pysph"] for r in rows], 0.27, label="PySPH 1.0b2", color="C7")
+    ax.bar(x, [r["awjpipe"] for r in rows], 0.27, label="awjpipe", color="C0")
+    spin = [(xi, r) for xi, r in zip(x, rows) if "awjpipe_spin" in r]
+    if spin:
+        ax.bar([xi + 0.27 for xi, _ in spin], [r["awjpipe_spin"] for _, r in spin], 0.27,
+               label="awjpipe, workers spin\n(GOMP_SPINCOUNT=300000)", color="C9")
+    # the ratio judged: the median of each repeat's (analysis.benchmarks.pysph_rows)
     for xi, r in zip(x, rows):
-        ax.text(xi + 0.2, r["awjpipe"], f"{r['ratio']:.2f}x", ha="center", va="bottom",
-                fontsize=7)
+        ax.text(xi, r["awjpipe"], f"{r.get('paired_ratio_median', r['ratio']):.2f}x",
+                ha="center", va="bottom", fontsize=7)
+    for xi, r in spin:
+        ax.text(xi + 0.27, r["awjpipe_spin"], f"{r['spin_paired_ratio_median']:.2f}x",
+                ha="center", va="bottom", fontsize=7)
     # the impact pair is PySPH's impact example beside the AWJ scene: not the same physics
     names = {"rings": "rings", "impact": "impact / AWJ\n(other physics)"}
     ax.set_xticks(x, [f"{names[r['pair']]}\n{r['threads']} thr" for r in rows], fontsize=7)
     ax.set_ylabel("particle right-hand sides per s")
-    ax.set_title(f"Beside PySPH (medians of {data['repeats']}; "
-                 f"target {targets.RINGS_VS_PYSPH_2_THREADS:g}x on rings, 2 thr)", fontsize=9)
+    ax.set_title(f"Beside PySPH (bars: medians of {data['repeats']}; the ratio, median of "
+                 f"the repeats'; target {targets.RINGS_VS_PYSPH_2_THREADS:g}x on rings, 2 thr)",
+                 fontsize=8)
     ax.legend(fontsize=7)
 
 
