@@ -71,10 +71,12 @@ def _pysph_panel(ax, data):
     names = {"rings": "rings", "impact": "impact / AWJ\n(other physics)"}
     ax.set_xticks(x, [f"{names[r['pair']]}\n{r['threads']} thr" for r in rows], fontsize=7)
     ax.set_ylabel("particle right-hand sides per s")
-    ax.set_title(f"Beside PySPH (bars: medians of {data['repeats']}; the ratio, median of "
-                 f"the repeats'; target {targets.RINGS_VS_PYSPH_2_THREADS:g}x on rings, 2 thr)",
-                 fontsize=8)
-    ax.legend(fontsize=7)
+    target = targets.RINGS_VS_PYSPH_2_THREADS
+    ax.set_title(f"Beside PySPH (target {target:g}x on rings, 2 thr)\nbars: medians of "
+                 f"{data['repeats']}; ratios: median of the repeats'", fontsize=8)
+    top = max(max(r.get("awjpipe_spin", 0.0), r["awjpipe"]) for r in rows)
+    ax.set_ylim(0, 1.45 * top)   # room for the legend above the bars
+    ax.legend(fontsize=6, loc="upper left")
 
 
 def benchmarks(data, out):
