@@ -218,9 +218,7 @@ def main():
                     if env and threads == 1:
                         continue   # no workers to wait
                     r = run_driver(python, code, [problem, args.steps,
-                                                  work / f"awjpipe_{problem}"
-                                                  if env else work / f"{name}_{problem}"],
-                                   threads, env)
+                                                  work / f"{name}_{problem}"], threads, env)
                     rows.append({"pair": pair, "code": name, "problem": problem,
                                  "threads": threads, "repeat": rep, **r,
                                  "particle_rhs_per_s": per_rhs(r)})
