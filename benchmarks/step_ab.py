@@ -16,8 +16,9 @@ tree's median step.
 A tree is a checkout of this repository (e.g. `git worktree add /tmp/old COMMIT`); its
 package is imported from TREE/src, on --threads numba threads, and reaches the state
 through this checkout's benchmarks/awj_passes.py (5da93b9 and later have what that
-imports). With two threads the workers' sleeping OpenMP threads stay asleep while the
-other side runs (awjpipe's OMP_WAIT_POLICY=PASSIVE), so the turns do not overlap.
+imports). Each turn waits PAUSE_S first: an idle OpenMP worker spins for a few ms after
+its side's turn (libgomp's default, src/awjpipe/jit.py) and then sleeps, so the turns do
+not overlap.
 """
 
 import argparse
@@ -26,7 +27,11 @@ import os
 import statistics
 import subprocess
 import sys
+import time
 from pathlib import Path
+
+# s: longer than an idle worker's spin (300 000 of them outlast a 10 ms gap, not a 30 ms one)
+PAUSE_S = 0.1
 
 # the worker reaches the state with this checkout's benchmarks/awj_passes.py and the
 # tree's package
@@ -56,6 +61,7 @@ def worker(tree, state, threads):
 
 def timed(proc, steps):
     """Wall time [s] of `steps` steps in worker `proc`."""
+    time.sleep(PAUSE_S)
     proc.stdin.write(f"{steps}\n")
     proc.stdin.flush()
     return float(proc.stdout.readline())

@@ -1,9 +1,9 @@
 """What the second thread buys an AWJ step, and how idle OpenMP workers should wait.
 
 Each configuration runs in its own process (libgomp reads its wait policy once, when it
-loads): one thread; two threads whose idle workers sleep at once (GOMP_SPINCOUNT=0, with
-OMP_WAIT_POLICY=PASSIVE awjpipe's default, src/awjpipe/jit.py); two threads whose workers
-spin first (GOMP_SPINCOUNT=300000, libgomp's own default, which a user sets). The
+loads): one thread; two threads whose idle workers sleep at once (OMP_WAIT_POLICY=PASSIVE,
+for processes that share cores); two threads whose workers spin first (libgomp's
+default and awjpipe's, src/awjpipe/jit.py: GOMP_SPINCOUNT=300000). The
 configurations alternate, --repeats times. Each process runs the AWJ scene (default:
 case B, standard, 60 deg) to --duration, then times --steps more steps of that solver;
 the median step time over the repeats is reported per configuration, with the cost of a
@@ -25,7 +25,7 @@ from pathlib import Path
 from awjpipe.io.atomic import write_json
 
 CONFIGS = {"1 thread": {"NUMBA_NUM_THREADS": "1"},
-           "2 threads, workers sleep": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "0"},
+           "2 threads, workers sleep": {"NUMBA_NUM_THREADS": "2", "OMP_WAIT_POLICY": "PASSIVE"},
            "2 threads, workers spin": {"NUMBA_NUM_THREADS": "2", "GOMP_SPINCOUNT": "300000"}}
 DEFAULT = ["case=B", "fidelity=standard", "scene.angle=60"]
 

@@ -8,9 +8,9 @@ so the throughput is quoted per right-hand-side evaluation: particles x steps x 
 The ratio is given twice: of the two codes' medians, and the median of each repeat's
 ratio (its runs follow each other, so the machine's drift cancels in it).
 
-On 2 threads awjpipe runs twice a repeat: as it comes, its idle workers asleep at once
-(OMP_WAIT_POLICY=PASSIVE, src/awjpipe/jit.py), and as `awjpipe_spin`, with
-GOMP_SPINCOUNT=300000, so that they spin first as PySPH's do (libgomp's default).
+On 2 threads awjpipe runs twice a repeat: as it comes, its idle workers spinning before
+they sleep as PySPH's do (libgomp's default, src/awjpipe/jit.py), and as `awjpipe_sleep`,
+with OMP_WAIT_POLICY=PASSIVE, as a process that shares its cores should run.
 
 Pair 2, not the same physics: PySPH's `solid_mech/impact` example (a steel ball into an
 aluminium plate: Mie-Grüneisen, von Mises plasticity, artificial viscosity and stress)
@@ -104,9 +104,8 @@ PYSPH_DRIVER = textwrap.dedent("""
     print("RESULT " + json.dumps(timing))
 """)
 
-# awjpipe's workers as PySPH's OpenMP runs them, spinning before they sleep (libgomp's
-# default; awjpipe's own is to sleep at once, src/awjpipe/jit.py)
-SPIN = {"GOMP_SPINCOUNT": "300000"}
+# awjpipe's idle workers asleep at once, as for processes that share cores (jit.py)
+SLEEP = {"OMP_WAIT_POLICY": "PASSIVE"}
 
 # awjpipe's side of each pair, run briefly before the timed steps
 AWJPIPE_PROBLEMS = {
@@ -166,13 +165,13 @@ def pair_summary(rows, pair, threads, repeats):
     the median of each repeat's ratio: a repeat's runs follow each other, so the
     machine's drift cancels in it."""
     runs = [r for r in rows if r["pair"] == pair and r["threads"] == threads]
-    codes = [c for c in ("pysph", "awjpipe", "awjpipe_spin")
+    codes = [c for c in ("pysph", "awjpipe", "awjpipe_sleep")
              if any(r["code"] == c for r in runs)]
     out = {"pair": pair, "threads": threads}
     for code in codes:
         out[code] = statistics.median(r["particle_rhs_per_s"] for r in runs
                                       if r["code"] == code)
-    for code, key in (("awjpipe", ""), ("awjpipe_spin", "spin_")):
+    for code, key in (("awjpipe", ""), ("awjpipe_sleep", "sleep_")):
         if code not in codes:
             continue
         by_repeat = [{r["code"]: r["particle_rhs_per_s"] for r in runs if r["repeat"] == rep}
@@ -203,7 +202,7 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     sides = {pair: (("pysph", pysph, PYSPH_DRIVER, pysph_problem, {}),
                     ("awjpipe", sys.executable, AWJPIPE_DRIVER, problem, {}),
-                    ("awjpipe_spin", sys.executable, AWJPIPE_DRIVER, problem, SPIN))
+                    ("awjpipe_sleep", sys.executable, AWJPIPE_DRIVER, problem, SLEEP))
              for pair, pysph_problem, problem in (("rings", "rings", "rings"),
                                                   ("impact", "impact", "awj"))}
     rows, compile_s = [], {}

@@ -5,6 +5,7 @@ The suite runs on every core through pytest-xdist (`-n auto --dist loadgroup` in
 pyproject.toml). Tests that share one of this suite's session- or module-scoped
 fixtures are put in one xdist group, so that one worker builds that fixture once."""
 
+import os
 import re
 import subprocess
 import sys
@@ -18,6 +19,11 @@ from awjpipe.materials.catalog import load_material
 from awjpipe.materials.library import MaterialConsistencyWarning
 
 REPO = Path(__file__).resolve().parents[1]
+
+# xdist's workers share the cores: an idle OpenMP worker that spins takes a core another
+# worker's process needs (two 2-thread rings side by side: 34 ms a step each sleeping,
+# 90 ms spinning; docs/performance.md). Set before any kernel loads libgomp.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 
 @pytest.fixture

@@ -9,20 +9,20 @@ packages' source (sph/, materials/ and this file): numba invalidates a cached fu
 when its own file changes, not when a function or constant it uses from another
 module does, and the pair loop calls one module per term. A user's NUMBA_CACHE_DIR
 takes precedence.
+
+Idle OpenMP workers wait as libgomp decides: they spin (GOMP_SPINCOUNT, 300 000 by
+default), then sleep. A step makes about 20 parallel kernels with the main thread's
+Python and NumPy between them, and on this machine's virtual CPUs a worker that had gone
+to sleep took 0.2-1 ms to wake for each: with workers that slept at once
+(OMP_WAIT_POLICY=PASSIVE) the rings ran slower on 2 threads than on 1. Processes that
+share cores, such as the test suite's xdist workers, set OMP_WAIT_POLICY=PASSIVE
+(docs/performance.md, "How idle workers wait").
 """
 
 import hashlib
-import os
 from pathlib import Path
 
-# Idle OpenMP workers sleep at once, not spin: between parallel kernels the main thread
-# runs NumPy bookkeeping, and spinning workers halved its speed on 2 cores (small scenes
-# on 2 threads took twice as long, two 2-thread runs side by side 4.5x). Waking a
-# sleeping worker costs about 90 us per parallel kernel, which a 2D run of ~1e4
-# particles alone on its cores wins back with GOMP_SPINCOUNT=300000 (docs/performance.md).
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-
-import numba  # noqa: E402
+import numba
 
 
 def _source_cache_dir():

@@ -42,8 +42,8 @@ def inputs(tmp_path):
         {"pair": "rings", "threads": 1, "pysph": 3.0e5, "awjpipe": 8.0e5, "ratio": 8 / 3},
         {"pair": "rings", "threads": 2, "pysph": 4.0e5, "awjpipe": 2.2e6, "ratio": 5.5,
          "paired_ratio_median": 4.5, "paired_ratios": [4.0, 4.5, 6.0],
-         "awjpipe_spin": 2.4e6, "spin_ratio": 6.0, "spin_paired_ratio_median": 5.8,
-         "spin_paired_ratios": [5.0, 5.8, 6.5]},
+         "awjpipe_sleep": 1.4e6, "sleep_ratio": 3.5, "sleep_paired_ratio_median": 3.3,
+         "sleep_paired_ratios": [3.0, 3.3, 3.9]},
         {"pair": "impact", "threads": 2, "pysph": 2.0e5, "awjpipe": 1.1e6, "ratio": 5.5}]})
     return throughput, scaling, pysph, tmp_path / "benchmarks.csv"
 
@@ -61,8 +61,8 @@ def test_each_target_is_judged_where_it_was_measured(inputs):
     # judged on the median of the repeats' ratios, 4.5 < 5, not the medians' ratio 5.5
     rings = row(table, pysph, "rings, 2 threads")
     assert rings["verdict"] == "missed" and rings["value"] == pytest.approx(4.5)
-    spin = row(table, "awjpipe, workers spinning, / PySPH per right-hand side", "rings, 2")
-    assert spin["verdict"].startswith("not judged") and spin["value"] == pytest.approx(5.8)
+    sleep = row(table, "awjpipe, workers sleeping, / PySPH per right-hand side", "rings, 2")
+    assert sleep["verdict"].startswith("not judged") and sleep["value"] == pytest.approx(3.3)
     assert row(table, pysph, "rings, 1 thread")["verdict"].startswith("not judged")
     assert row(table, pysph, "impact, 2 threads")["verdict"].startswith("not judged")
     second = "2 threads over 1"

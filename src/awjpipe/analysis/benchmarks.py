@@ -42,7 +42,8 @@ def _verdict(ok):
 def pysph_rows(data):
     """A row per pair and thread count: awjpipe over PySPH, judged on the median of each
     repeat's ratio where the benchmark gives it (older runs: the medians' ratio), and on
-    2 threads a reported row for awjpipe's workers spinning as PySPH's do."""
+    2 threads a reported row for awjpipe with its idle workers asleep at once, as a
+    process that shares its cores runs (OMP_WAIT_POLICY=PASSIVE)."""
     rows = []
     for s in data["summary"]:
         judged = s["pair"] == "rings" and s["threads"] == 2
@@ -56,15 +57,15 @@ def pysph_rows(data):
             "target": f">= {RINGS_VS_PYSPH_2_THREADS:g}" if judged else "reported",
             "verdict": _verdict(value >= RINGS_VS_PYSPH_2_THREADS) if judged
             else "not judged: the target is for rings on 2 threads"})
-        if "awjpipe_spin" in s:
+        if "awjpipe_sleep" in s:
             rows.append({
                 "benchmark": "vs_pysph",
-                "quantity": "awjpipe, workers spinning, / PySPH per right-hand side",
-                "where": where, "value": s["spin_paired_ratio_median"], "unit": "",
-                "detail": f"awjpipe {s['awjpipe_spin']:.3g} particle-RHS/s with "
-                          f"GOMP_SPINCOUNT=300000" + _paired_detail(s, "spin_"),
+                "quantity": "awjpipe, workers sleeping, / PySPH per right-hand side",
+                "where": where, "value": s["sleep_paired_ratio_median"], "unit": "",
+                "detail": f"awjpipe {s['awjpipe_sleep']:.3g} particle-RHS/s with "
+                          f"OMP_WAIT_POLICY=PASSIVE" + _paired_detail(s, "sleep_"),
                 "target": "reported",
-                "verdict": "not judged: awjpipe's idle workers sleep unless a user sets it"})
+                "verdict": "not judged: the setting for processes that share cores"})
     return rows
 
 

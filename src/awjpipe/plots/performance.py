@@ -56,16 +56,16 @@ def _pysph_panel(ax, data):
     x = np.arange(len(rows))
     ax.bar(x - 0.27, [r["pysph"] for r in rows], 0.27, label="PySPH 1.0b2", color="C7")
     ax.bar(x, [r["awjpipe"] for r in rows], 0.27, label="awjpipe", color="C0")
-    spin = [(xi, r) for xi, r in zip(x, rows) if "awjpipe_spin" in r]
-    if spin:
-        ax.bar([xi + 0.27 for xi, _ in spin], [r["awjpipe_spin"] for _, r in spin], 0.27,
-               label="awjpipe, workers spin\n(GOMP_SPINCOUNT=300000)", color="C9")
+    sleep = [(xi, r) for xi, r in zip(x, rows) if "awjpipe_sleep" in r]
+    if sleep:
+        ax.bar([xi + 0.27 for xi, _ in sleep], [r["awjpipe_sleep"] for _, r in sleep], 0.27,
+               label="awjpipe, workers sleep\n(OMP_WAIT_POLICY=PASSIVE)", color="C9")
     # the ratio judged: the median of each repeat's (analysis.benchmarks.pysph_rows)
     for xi, r in zip(x, rows):
         ax.text(xi, r["awjpipe"], f"{r.get('paired_ratio_median', r['ratio']):.2f}x",
                 ha="center", va="bottom", fontsize=7)
-    for xi, r in spin:
-        ax.text(xi + 0.27, r["awjpipe_spin"], f"{r['spin_paired_ratio_median']:.2f}x",
+    for xi, r in sleep:
+        ax.text(xi + 0.27, r["awjpipe_sleep"], f"{r['sleep_paired_ratio_median']:.2f}x",
                 ha="center", va="bottom", fontsize=7)
     # the impact pair is PySPH's impact example beside the AWJ scene: not the same physics
     names = {"rings": "rings", "impact": "impact / AWJ\n(other physics)"}
@@ -74,7 +74,7 @@ def _pysph_panel(ax, data):
     target = targets.RINGS_VS_PYSPH_2_THREADS
     ax.set_title(f"Beside PySPH (target {target:g}x on rings, 2 thr)\nbars: medians of "
                  f"{data['repeats']}; ratios: median of the repeats'", fontsize=8)
-    top = max(max(r.get("awjpipe_spin", 0.0), r["awjpipe"]) for r in rows)
+    top = max(max(r.get("awjpipe_sleep", 0.0), r["awjpipe"]) for r in rows)
     ax.set_ylim(0, 1.45 * top)   # room for the legend above the bars
     ax.legend(fontsize=6, loc="upper left")
 
