@@ -7,10 +7,13 @@ default and awjpipe's, src/awjpipe/jit.py: GOMP_SPINCOUNT=300000). The
 configurations alternate, --repeats times. Each process runs the AWJ scene (default:
 case B, standard, 60 deg) to --duration, then times --steps more steps of that solver;
 the median step time over the repeats is reported per configuration, with the cost of a
-parallel region from a tiny kernel in the same process.
+parallel region from a tiny kernel in the same process. `--state rings` times the rings
+of benchmarks/vs_pysph.py instead. With `--side-by-side` each two-thread configuration
+also runs as two processes at once, their timed steps started together: two runs
+sharing the 2 cores.
 
     python benchmarks/thread_wait.py [--duration 1e-7] [--steps 60] [--repeats 5]
-        [--set case=pit3d fidelity=draft ...]
+        [--set case=pit3d fidelity=draft ...] [--state rings] [--side-by-side]
 """
 
 import argparse
@@ -30,7 +33,7 @@ CONFIGS = {"1 thread": {"NUMBA_NUM_THREADS": "1"},
 DEFAULT = ["case=B", "fidelity=standard", "scene.angle=60"]
 
 
-def child(overrides, steps):
+def child(overrides, steps, wait_for_go):
     import numpy as np
 
     sys.path.insert(0, str(Path(__file__).parent))
@@ -50,6 +53,9 @@ def child(overrides, steps):
         touch(scratch)
         region.append(time.perf_counter() - t0)
     solver, _ = solver_after(overrides)
+    if wait_for_go:
+        print("ready", flush=True)
+        sys.stdin.readline()
     times = []
     for _ in range(steps):
         t0 = time.perf_counter()
@@ -60,30 +66,62 @@ def child(overrides, steps):
                       "particles": solver.particles.n}))
 
 
+def side_by_side(command, env):
+    """The results of two children run at once, their timed steps started together."""
+    procs = [subprocess.Popen([*command, "--wait-for-go"], env=env, text=True,
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+             for _ in range(2)]
+    for proc in procs:
+        if proc.stdout.readline().strip() != "ready":
+            raise SystemExit("thread_wait: a side-by-side run did not reach its state")
+    for proc in procs:
+        proc.stdin.write("go\n")
+        proc.stdin.flush()
+    outs = [proc.communicate()[0] for proc in procs]
+    if any(proc.returncode for proc in procs):
+        raise SystemExit("thread_wait: a side-by-side run failed")
+    return [json.loads(out.strip().splitlines()[-1]) for out in outs]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=1e-7, help="simulated time first [s]")
     ap.add_argument("--steps", type=int, default=60, help="steps timed after it")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--set", nargs="*", default=DEFAULT, help="the run's Hydra overrides")
+    ap.add_argument("--state", choices=["awj", "rings"], default="awj")
+    ap.add_argument("--side-by-side", action="store_true")
     ap.add_argument("--out", default="results/benchmarks/thread_wait.json")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--wait-for-go", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
-    key = "duration_3d" if "case=pit3d" in args.set else "duration"
-    overrides = [*args.set, f"fidelity.{key}={args.duration}"]
+    if args.state == "rings":
+        from awj_passes import state_overrides
+        overrides = state_overrides("rings")
+    else:
+        key = "duration_3d" if "case=pit3d" in args.set else "duration"
+        overrides = [*args.set, f"fidelity.{key}={args.duration}"]
     if args.child:
-        return child(overrides, args.steps)
-    runs = {name: [] for name in CONFIGS}
+        return child(overrides, args.steps, args.wait_for_go)
+    command = [sys.executable, __file__, "--child", "--duration", str(args.duration),
+               "--steps", str(args.steps), "--state", args.state, "--set", *args.set]
+    configs = dict(CONFIGS)
+    if args.side_by_side:
+        configs.update({f"{name}, two side by side": env for name, env in CONFIGS.items()
+                        if env["NUMBA_NUM_THREADS"] == "2"})
+    runs = {name: [] for name in configs}
     for rep in range(args.repeats):
-        for name, env in CONFIGS.items():
-            out = subprocess.run([sys.executable, __file__, "--child", "--duration",
-                                  str(args.duration), "--steps", str(args.steps),
-                                  "--set", *args.set],
-                                 env={**os.environ, **env}, capture_output=True, text=True,
-                                 check=True).stdout
-            runs[name].append(json.loads(out.strip().splitlines()[-1]))
+        for name, env in configs.items():
+            if name.endswith("side by side"):
+                results = side_by_side(command, {**os.environ, **env})
+            else:
+                out = subprocess.run(command, env={**os.environ, **env}, capture_output=True,
+                                     text=True, check=True).stdout
+                results = [json.loads(out.strip().splitlines()[-1])]
+            runs[name].extend(results)
             print(f"repeat {rep + 1}/{args.repeats} {name}: "
-                  f"{runs[name][-1]['step_ms']:.2f} ms per step", flush=True)
+                  + ", ".join(f"{r['step_ms']:.2f}" for r in results) + " ms per step",
+                  flush=True)
     base = statistics.median(r["step_ms"] for r in runs["1 thread"])
     summary = {}
     for name, rows in runs.items():
@@ -94,7 +132,7 @@ def main():
         print(f"{name:26s} {step:6.2f} ms per step ({min(summary[name]['step_ms_all']):.2f}-"
               f"{max(summary[name]['step_ms_all']):.2f}), x{base / step:.2f} of 1 thread; "
               f"a parallel region {summary[name]['region_us']:.0f} us")
-    write_json(Path(args.out), {"overrides": overrides,
+    write_json(Path(args.out), {"overrides": overrides, "state": args.state,
                                 "particles": runs["1 thread"][0]["particles"],
                                 "duration_s": args.duration, "steps": args.steps,
                                 "configs": summary})

@@ -3,7 +3,9 @@
 Reports, per problem size and thread count, the median over repeats of
 particle-steps/s, particle right-hand-side evaluations/s (two per step: the
 integrator is a predictor-corrector; cell build and neighbour list included) and
-pair interactions/s (pairs inside the 2h support, per evaluation). Compile (or
+pair interactions/s (pairs inside the 2h support, per evaluation). The thread counts'
+timed blocks run in turns, one solver each, and the second thread's gain is also given
+as the median of each round's ratio, in which the machine's drift cancels. Compile (or
 cache-load) time is the first step in a fresh process, reported separately.
 
     python benchmarks/throughput.py [--sizes 1e4 1e5] [--repeats 5] [--corrected] [--out FILE]
@@ -53,28 +55,55 @@ def pairs_in_support(solver):
 CORRECTED = {"gradient_correction": True, "hourglass": 1.0}   # conf/sph/corrected.yaml
 
 
-def measure(dim, n_target, threads, repeats, steps, options=None):
+def build(dim, n_target, threads, options):
+    """A solver of the block on `threads`, after one step; and that step's wall time [s]
+    (compile or cache load included)."""
     numba.set_num_threads(threads)
     pt, mats = elastic_block(dim, n_target)
     t0 = time.perf_counter()
     solver = Solver(pt, mats, DX, Numerics(threads=threads, **(options or {})))
     solver.step()
-    first = time.perf_counter() - t0
-    pairs = pairs_in_support(solver)
-    rates = []
+    return solver, time.perf_counter() - t0
+
+
+def block_rate(solver, threads, steps):
+    """Steps per second [1/s] of `steps` steps on `threads`."""
+    numba.set_num_threads(threads)
+    t = time.perf_counter()
+    for _ in range(steps):
+        solver.step()
+    return steps / (time.perf_counter() - t)
+
+
+def measure(dim, n_target, thread_counts, repeats, steps, options=None):
+    """A row per thread count, and the median of each round's rate over the first's.
+    One solver per thread count (the same state: the thread count does not change the
+    results), and their timed blocks in turns, round by round, so that the machine's
+    drift cancels in a round's ratio."""
+    solvers = {t: build(dim, n_target, t, options) for t in thread_counts}
+    rates = {t: [] for t in thread_counts}
     for _ in range(repeats):
-        t = time.perf_counter()
-        for _ in range(steps):
-            solver.step()
-        rates.append(steps / (time.perf_counter() - t))
-    steps_per_s = statistics.median(rates)
-    n = solver.particles.n
-    return {"dim": dim, "particles": n, "threads": threads,
-            "neighbours_in_support": pairs / n, "first_step_s": first,
-            "particle_steps_per_s": n * steps_per_s,
-            "particle_rhs_per_s": 2 * n * steps_per_s,
-            "pair_interactions_per_s": 2 * pairs * steps_per_s,
-            "spread_particle_steps_per_s": [n * min(rates), n * max(rates)]}
+        for t in thread_counts:
+            rates[t].append(block_rate(solvers[t][0], t, steps))
+    rows = []
+    for t in thread_counts:
+        solver, first = solvers[t]
+        n = solver.particles.n
+        steps_per_s = statistics.median(rates[t])
+        pairs = pairs_in_support(solver)
+        rows.append({"dim": dim, "particles": n, "threads": t,
+                     "neighbours_in_support": pairs / n, "first_step_s": first,
+                     "particle_steps_per_s": n * steps_per_s,
+                     "particle_rhs_per_s": 2 * n * steps_per_s,
+                     "pair_interactions_per_s": 2 * pairs * steps_per_s,
+                     "spread_particle_steps_per_s": [n * min(rates[t]), n * max(rates[t])]})
+    base = thread_counts[0]
+    ratios = [{"dim": dim, "particles": rows[0]["particles"], "threads": t, "over": base,
+               "paired_ratio_median": statistics.median(
+                   sorted(a / b for a, b in zip(rates[t], rates[base]))),
+               "paired_ratios": sorted(a / b for a, b in zip(rates[t], rates[base]))}
+              for t in thread_counts[1:]]
+    return rows, ratios
 
 
 def main():
@@ -88,33 +117,39 @@ def main():
     args = ap.parse_args()
     options = CORRECTED if args.corrected else {}
     t_compile = time.perf_counter()
-    measure(2, 400, 1, 1, 1, options)  # compile or load every kernel once
-    measure(3, 400, 1, 1, 1, options)
+    measure(2, 400, [1], 1, 1, options)  # compile or load every kernel once
+    measure(3, 400, [1], 1, 1, options)
     compile_s = time.perf_counter() - t_compile
-    rows = []
+    threads = [t for t in args.threads if t <= numba.config.NUMBA_NUM_THREADS]
+    rows, ratios = [], []
     for dim in args.dims:
         for size in args.sizes:
-            for threads in args.threads:
-                if threads > numba.config.NUMBA_NUM_THREADS:
-                    continue
-                steps = max(2, int(2e6 / size / (10 if dim == 3 else 1)))
-                row = measure(dim, int(size), threads, args.repeats, steps, options)
-                rows.append(row)
-                print(f"{dim}D n={row['particles']:>7d} threads={threads} "
+            steps = max(2, int(2e6 / size / (10 if dim == 3 else 1)))
+            made, paired = measure(dim, int(size), threads, args.repeats, steps, options)
+            rows += made
+            ratios += paired
+            for row in made:
+                print(f"{dim}D n={row['particles']:>7d} threads={row['threads']} "
                       f"nb={row['neighbours_in_support']:.1f} "
                       f"particle-RHS/s={row['particle_rhs_per_s']:.3g} "
                       f"pairs/s={row['pair_interactions_per_s']:.3g} "
                       f"particle-steps/s={row['particle_steps_per_s']:.3g}", flush=True)
+            for r in paired:
+                print(f"{dim}D n={r['particles']:>7d} {r['threads']} threads over {r['over']}: "
+                      f"{r['paired_ratio_median']:.2f} (median of the rounds'; "
+                      f"{r['paired_ratios'][0]:.2f}-{r['paired_ratios'][-1]:.2f})", flush=True)
     print(f"compile or cache load of all kernels: {compile_s:.1f} s")
     from pathlib import Path
 
     from awjpipe.io.atomic import write_json
     from provenance import measured_on
     write_json(Path(args.out), {"compile_or_cache_load_s": compile_s, "rows": rows,
+                                "thread_ratios": ratios,
                                 "measured_on": measured_on(),
                                 "numba_threads_available": numba.config.NUMBA_NUM_THREADS,
                                 "numerics": options or "default",
-                                "note": "medians of --repeats timed blocks"})
+                                "note": "medians of --repeats timed blocks, taken in turns "
+                                        "across the thread counts"})
     return 0 if all(math.isfinite(r["particle_rhs_per_s"]) for r in rows) else 1
 
 

@@ -78,24 +78,29 @@ def _paired_detail(s, key):
 
 
 def thread_pairs(data):
-    """[(dim, particles, particle-RHS/s on 1 thread, on 2)] of throughput.py's JSON, for
-    each problem it ran on both."""
+    """[(dim, particles, particle-RHS/s on 1 thread, on 2, 2 over 1)] of throughput.py's
+    JSON, for each problem it ran on both. The ratio is the median of each round's, where
+    the benchmark gives it (its blocks ran in turns), else the medians' ratio."""
     by = {(r["dim"], r["particles"], r["threads"]): r["particle_rhs_per_s"]
           for r in data["rows"]}
-    return [(dim, n, by[(dim, n, 1)], two) for (dim, n, threads), two in sorted(by.items())
+    paired = {(r["dim"], r["particles"]): r["paired_ratio_median"]
+              for r in data.get("thread_ratios", []) if r["threads"] == 2 and r["over"] == 1}
+    return [(dim, n, by[(dim, n, 1)], two, paired.get((dim, n), two / by[(dim, n, 1)]))
+            for (dim, n, threads), two in sorted(by.items())
             if threads == 2 and (dim, n, 1) in by]
 
 
 def thread_rows(data):
     rows = []
-    for dim, n, one, two in thread_pairs(data):
+    for dim, n, one, two, ratio in thread_pairs(data):
         judged = n >= NEAREST_LATTICE * SECOND_THREAD_FROM
         rows.append({
             "benchmark": "throughput", "quantity": "2 threads over 1",
-            "where": f"{dim}D elastic block, {n} particles", "value": two / one, "unit": "",
-            "detail": f"{one:.3g} / {two:.3g} particle-RHS/s on 1 / 2 threads",
+            "where": f"{dim}D elastic block, {n} particles", "value": ratio, "unit": "",
+            "detail": f"{one:.3g} / {two:.3g} particle-RHS/s on 1 / 2 threads (medians; "
+                      f"their ratio {two / one:.2f})",
             "target": f">= {SECOND_THREAD:g} from {SECOND_THREAD_FROM:.0e} particles",
-            "verdict": _verdict(two / one >= SECOND_THREAD) if judged
+            "verdict": _verdict(ratio >= SECOND_THREAD) if judged
             else f"not judged: under {SECOND_THREAD_FROM:.0e} particles"})
     return rows
 

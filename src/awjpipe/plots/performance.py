@@ -33,16 +33,16 @@ def _scaling_panel(ax, data):
 
 def _threads_panel(ax, data):
     pairs = targets.thread_pairs(data)
-    ratio = [two / one for _, _, one, two in pairs]
+    ratio = [r for *_, r in pairs]
     ax.bar(range(len(pairs)), ratio, 0.6, color="C0")
     ax.set_xlim(-0.7, max(len(pairs), 2) - 0.3)
     ax.axhline(targets.SECOND_THREAD, color="C3", ls="--",
                label=f"target {targets.SECOND_THREAD:g} from {targets.SECOND_THREAD_FROM:.0e}")
     ax.axhline(2.0, color="0.5", ls=":", label="ideal 2")
-    ax.set_xticks(range(len(pairs)), [f"{d}D\n{n}" for d, n, _, _ in pairs], fontsize=7)
+    ax.set_xticks(range(len(pairs)), [f"{d}D\n{n}" for d, n, *_ in pairs], fontsize=7)
     ax.set_ylabel("particle-RHS/s, 2 threads over 1")
     ax.set_ylim(0, 2.3)
-    ax.set_title("The second thread (median of repeats)", fontsize=9)
+    ax.set_title("The second thread (median of the rounds' ratios)", fontsize=9)
     ax.legend(fontsize=7, loc="lower right")
 
 
