@@ -22,6 +22,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -68,9 +69,10 @@ def child(overrides, steps, wait_for_go):
 
 def side_by_side(command, env):
     """The results of two children run at once, their timed steps started together."""
+    errs = [tempfile.TemporaryFile("w+") for _ in range(2)]   # a pipe could fill and block
     procs = [subprocess.Popen([*command, "--wait-for-go"], env=env, text=True,
-                              stdin=subprocess.PIPE, stdout=subprocess.PIPE)
-             for _ in range(2)]
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=err)
+             for err in errs]
     for proc in procs:
         if proc.stdout.readline().strip() != "ready":
             raise SystemExit("thread_wait: a side-by-side run did not reach its state")
@@ -78,8 +80,10 @@ def side_by_side(command, env):
         proc.stdin.write("go\n")
         proc.stdin.flush()
     outs = [proc.communicate()[0] for proc in procs]
-    if any(proc.returncode for proc in procs):
-        raise SystemExit("thread_wait: a side-by-side run failed")
+    for proc, err in zip(procs, errs):
+        if proc.returncode:
+            err.seek(0)
+            raise SystemExit(f"thread_wait: a side-by-side run failed:\n{err.read()[-2000:]}")
     return [json.loads(out.strip().splitlines()[-1]) for out in outs]
 
 
