@@ -5,8 +5,11 @@ particle-steps/s, particle right-hand-side evaluations/s (two per step: the
 integrator is a predictor-corrector; cell build and neighbour list included) and
 pair interactions/s (pairs inside the 2h support, per evaluation). The thread counts'
 timed blocks run in turns, one solver each, and the second thread's gain is also given
-as the median of each round's ratio, in which the machine's drift cancels. Compile (or
-cache-load) time is the first step in a fresh process, reported separately.
+as the median of each round's ratio, in which the machine's drift cancels. Each round
+also times a bare loop over the block's own neighbour list on each thread count (a
+distance per listed pair, no stripes, phases or physics): what a second thread could
+give in those same minutes, beside what the step got. Compile (or cache-load) time is
+the first step in a fresh process, reported separately.
 
     python benchmarks/throughput.py [--sizes 1e4 1e5] [--repeats 5] [--corrected] [--out FILE]
 
@@ -55,6 +58,34 @@ def pairs_in_support(solver):
 CORRECTED = {"gradient_correction": True, "hourglass": 1.0}   # conf/sph/corrected.yaml
 
 
+@numba.njit(parallel=True, cache=True)
+def bare_pair_loop(x, nbr, nnb, out):
+    """The sum of |x_i - x_j|^2 over i's listed pairs, per particle: the pair loop's
+    memory traffic with hardly any of its arithmetic."""
+    for i in numba.prange(x.shape[0]):
+        total = 0.0
+        for k in range(nnb[i]):
+            j = nbr[i, k]
+            for d in range(x.shape[1]):
+                total += (x[i, d] - x[j, d]) ** 2
+        out[i] = total
+
+
+def bare_rate(solver, threads, calls):
+    """Calls per second [1/s] of the bare loop over `solver`'s list on `threads`."""
+    numba.set_num_threads(threads)
+    out = np.empty(solver.particles.n)
+    t = time.perf_counter()
+    for _ in range(calls):
+        bare_pair_loop(solver.particles.x, solver.nbr, solver.nnb, out)
+    return calls / (time.perf_counter() - t)
+
+
+def paired(rates, t, base):
+    """The ratios rates[t][k] / rates[base][k] of each round k, sorted."""
+    return sorted(a / b for a, b in zip(rates[t], rates[base]))
+
+
 def build(dim, n_target, threads, options):
     """A solver of the block on `threads`, after one step; and that step's wall time [s]
     (compile or cache load included)."""
@@ -81,10 +112,17 @@ def measure(dim, n_target, thread_counts, repeats, steps, options=None):
     results), and their timed blocks in turns, round by round, so that the machine's
     drift cancels in a round's ratio."""
     solvers = {t: build(dim, n_target, t, options) for t in thread_counts}
+    reference = solvers[thread_counts[0]][0]
+    bare_rate(reference, 1, 1)   # compile or load
+    t0 = time.perf_counter()
+    bare_rate(reference, 1, 1)
+    calls = max(1, int(0.3 / (time.perf_counter() - t0)))   # about 0.3 s a block
     rates = {t: [] for t in thread_counts}
+    bare = {t: [] for t in thread_counts}
     for _ in range(repeats):
         for t in thread_counts:
             rates[t].append(block_rate(solvers[t][0], t, steps))
+            bare[t].append(bare_rate(reference, t, calls))
     rows = []
     for t in thread_counts:
         solver, first = solvers[t]
@@ -99,9 +137,10 @@ def measure(dim, n_target, thread_counts, repeats, steps, options=None):
                      "spread_particle_steps_per_s": [n * min(rates[t]), n * max(rates[t])]})
     base = thread_counts[0]
     ratios = [{"dim": dim, "particles": rows[0]["particles"], "threads": t, "over": base,
-               "paired_ratio_median": statistics.median(
-                   sorted(a / b for a, b in zip(rates[t], rates[base]))),
-               "paired_ratios": sorted(a / b for a, b in zip(rates[t], rates[base]))}
+               "paired_ratio_median": statistics.median(paired(rates, t, base)),
+               "paired_ratios": paired(rates, t, base),
+               "bare_loop_ratio_median": statistics.median(paired(bare, t, base)),
+               "bare_loop_ratios": paired(bare, t, base)}
               for t in thread_counts[1:]]
     return rows, ratios
 
@@ -137,7 +176,9 @@ def main():
             for r in paired:
                 print(f"{dim}D n={r['particles']:>7d} {r['threads']} threads over {r['over']}: "
                       f"{r['paired_ratio_median']:.2f} (median of the rounds'; "
-                      f"{r['paired_ratios'][0]:.2f}-{r['paired_ratios'][-1]:.2f})", flush=True)
+                      f"{r['paired_ratios'][0]:.2f}-{r['paired_ratios'][-1]:.2f}); the bare "
+                      f"loop {r['bare_loop_ratio_median']:.2f} ({r['bare_loop_ratios'][0]:.2f}-"
+                      f"{r['bare_loop_ratios'][-1]:.2f})", flush=True)
     print(f"compile or cache load of all kernels: {compile_s:.1f} s")
     from pathlib import Path
 

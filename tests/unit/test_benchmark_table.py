@@ -37,7 +37,7 @@ def inputs(tmp_path):
         throughput_row(3, 97336, 1, 2.0e5), throughput_row(3, 97336, 2, 3.3e5)],
         # the rounds' ratio where it is given: 97 336 judged met on 1.75, not on 3.3/2.0
         "thread_ratios": [{"dim": 3, "particles": 97336, "threads": 2, "over": 1,
-                           "paired_ratio_median": 1.75}]})
+                           "paired_ratio_median": 1.75, "bare_loop_ratio_median": 1.93}]})
     scaling = write(tmp_path / "scaling.json", {"threads": 2, "rows": [
         scaling_row(2, 10000, 10.0, 3000.0), scaling_row(2, 1000000, 1000.0, 800.0),
         scaling_row(3, 10000, 40.0, 3000.0), scaling_row(3, 100000, 400.0, 1400.0)],
@@ -77,6 +77,7 @@ def test_each_target_is_judged_where_it_was_measured(inputs):
     assert missed["verdict"] == "missed" and missed["value"] == pytest.approx(1.5)
     paired = row(table, second, "3D elastic block, 97336 ")
     assert paired["verdict"] == "met" and paired["value"] == pytest.approx(1.75)
+    assert "bare loop over the same list, in the same rounds: 1.93" in paired["detail"]
     exponent = "exponent k of time per step ~ N^k"
     assert row(table, exponent, "2D")["verdict"] == "met"
     # 3D reaches 1e5 only: the 1e4-1e6 target is not judged on it

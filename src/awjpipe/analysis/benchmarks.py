@@ -90,15 +90,26 @@ def thread_pairs(data):
             if threads == 2 and (dim, n, 1) in by]
 
 
+def bare_loop_ratios(data):
+    """{(dim, particles): 2 threads over 1 of throughput.py's bare loop over the block's
+    list, in the same rounds as the step}; empty for runs that did not time it."""
+    return {(r["dim"], r["particles"]): r["bare_loop_ratio_median"]
+            for r in data.get("thread_ratios", [])
+            if r["threads"] == 2 and r["over"] == 1 and "bare_loop_ratio_median" in r}
+
+
 def thread_rows(data):
+    bare = bare_loop_ratios(data)
     rows = []
     for dim, n, one, two, ratio in thread_pairs(data):
         judged = n >= NEAREST_LATTICE * SECOND_THREAD_FROM
+        ceiling = (f"; a bare loop over the same list, in the same rounds: "
+                   f"{bare[(dim, n)]:.2f}") if (dim, n) in bare else ""
         rows.append({
             "benchmark": "throughput", "quantity": "2 threads over 1",
             "where": f"{dim}D elastic block, {n} particles", "value": ratio, "unit": "",
             "detail": f"{one:.3g} / {two:.3g} particle-RHS/s on 1 / 2 threads (medians; "
-                      f"their ratio {two / one:.2f})",
+                      f"their ratio {two / one:.2f}){ceiling}",
             "target": f">= {SECOND_THREAD:g} from {SECOND_THREAD_FROM:.0e} particles",
             "verdict": _verdict(ratio >= SECOND_THREAD) if judged
             else f"not judged: under {SECOND_THREAD_FROM:.0e} particles"})

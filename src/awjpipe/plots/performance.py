@@ -34,7 +34,11 @@ def _scaling_panel(ax, data):
 def _threads_panel(ax, data):
     pairs = targets.thread_pairs(data)
     ratio = [r for *_, r in pairs]
-    ax.bar(range(len(pairs)), ratio, 0.6, color="C0")
+    ax.bar(range(len(pairs)), ratio, 0.6, color="C0", label="the step")
+    bare = targets.bare_loop_ratios(data)
+    marked = [(k, bare[(d, n)]) for k, (d, n, *_) in enumerate(pairs) if (d, n) in bare]
+    if marked:
+        ax.plot(*zip(*marked), "k_", ms=14, mew=2, label="a bare loop, same rounds")
     ax.set_xlim(-0.7, max(len(pairs), 2) - 0.3)
     ax.axhline(targets.SECOND_THREAD, color="C3", ls="--",
                label=f"target {targets.SECOND_THREAD:g} from {targets.SECOND_THREAD_FROM:.0e}")
