@@ -9,11 +9,11 @@ from awjpipe.io.atomic import timing_path
 from awjpipe.plan import (awj_numerics_overrides, plan, study_fidelity, study_plan,
                           two_scale_study_plan)
 
-# A run depends on the SPH core, the materials, the I/O and its own scene's modules, so
-# a change to one verification scene reruns that scene alone.
+# A run depends on the SPH core, the materials, the I/O, the compile flags (jit.py) and
+# its own scene's modules, so a change to one verification scene reruns that scene alone.
 CORE_CODE = sorted(glob.glob("src/awjpipe/sph/*.py") + glob.glob("src/awjpipe/materials/*.py")
                    + glob.glob("src/awjpipe/io/*.py")) + [
-    "src/awjpipe/scenes/common.py", "src/awjpipe/scenes/geometry.py"]
+    "src/awjpipe/jit.py", "src/awjpipe/scenes/common.py", "src/awjpipe/scenes/geometry.py"]
 SCENE_MODULES = {"awj": ["awj", "inlet", "outflow", "arrivals"],
                  "impact": ["impact", "awj", "inlet", "outflow", "arrivals"]}
 
