@@ -14,9 +14,9 @@ Idle OpenMP workers wait as libgomp decides: they spin (GOMP_SPINCOUNT, 300 000 
 default), then sleep. A step makes about 20 parallel kernels with the main thread's
 Python and NumPy between them. On this machine's virtual CPUs waking a sleeping worker
 cost about 0.2 ms a loop, so with workers that slept at once (OMP_WAIT_POLICY=PASSIVE)
-the AWJ step ran slower on 2 threads than on 1. Processes that
-share cores, such as the test suite's xdist workers, set OMP_WAIT_POLICY=PASSIVE
-(docs/performance.md, "How idle workers wait").
+the AWJ step ran slower on 2 threads than on 1. Processes that share cores, such as the
+test suite's xdist workers, set OMP_WAIT_POLICY=PASSIVE (docs/performance.md, "How idle
+workers wait").
 """
 
 import hashlib

@@ -77,14 +77,20 @@ def _paired_detail(s, key):
             f"{s[f'{key}ratio']:.2f}")
 
 
+def _two_over_one(data, key):
+    """{(dim, particles): `key` of throughput.py's 2-over-1 thread ratios}; empty for
+    runs that did not give it."""
+    return {(r["dim"], r["particles"]): r[key] for r in data.get("thread_ratios", [])
+            if r["threads"] == 2 and r["over"] == 1 and key in r}
+
+
 def thread_pairs(data):
     """[(dim, particles, particle-RHS/s on 1 thread, on 2, 2 over 1)] of throughput.py's
     JSON, for each problem it ran on both. The ratio is the median of each round's, where
     the benchmark gives it (its blocks ran in turns), else the medians' ratio."""
     by = {(r["dim"], r["particles"], r["threads"]): r["particle_rhs_per_s"]
           for r in data["rows"]}
-    paired = {(r["dim"], r["particles"]): r["paired_ratio_median"]
-              for r in data.get("thread_ratios", []) if r["threads"] == 2 and r["over"] == 1}
+    paired = _two_over_one(data, "paired_ratio_median")
     return [(dim, n, by[(dim, n, 1)], two, paired.get((dim, n), two / by[(dim, n, 1)]))
             for (dim, n, threads), two in sorted(by.items())
             if threads == 2 and (dim, n, 1) in by]
@@ -92,10 +98,8 @@ def thread_pairs(data):
 
 def bare_loop_ratios(data):
     """{(dim, particles): 2 threads over 1 of throughput.py's bare loop over the block's
-    list, in the same rounds as the step}; empty for runs that did not time it."""
-    return {(r["dim"], r["particles"]): r["bare_loop_ratio_median"]
-            for r in data.get("thread_ratios", [])
-            if r["threads"] == 2 and r["over"] == 1 and "bare_loop_ratio_median" in r}
+    list, in the same rounds as the step}."""
+    return _two_over_one(data, "bare_loop_ratio_median")
 
 
 def thread_rows(data):
