@@ -68,7 +68,7 @@ def step_passes(s):
     """{name: call} for each pass a step of solver `s` makes, and the step itself."""
     pt = s.particles
     state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, s.R, pt.mat)
-    nb = Neighbours(s.nbr, s.nnb, s.stripes)
+    nb = Neighbours(s.nbr, s.nnb, s.stripes, s.colours)
     grad = Gradients(s.minv, s.m_own, s.L, s.own_gradient, s.colour, s.fill)
     out = Rates(s.drho, s.acc, s.de, s.de_visc, s.de_art)
     opt = s.options

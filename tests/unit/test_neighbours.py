@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from awjpipe.sph.neighbours import (CellGrid, bounds, max_displacement, neighbour_list,
-                                    phase_members)
+                                    phase_count, phase_members)
 
 
 def brute_force_pairs(x, radius):
@@ -67,13 +67,40 @@ def test_phase_runs_cover_the_stripes_and_split_the_work():
     stripes = np.array([0, 4, 8, 12, 16, 20, 24])
     nnb = np.zeros(24, np.int32)
     nnb[4:8], nnb[12:16], nnb[20:24] = 10, 1, 1
-    members, starts = phase_members(stripes, nnb, 1, 2)
+    colours = np.arange(6) % 2
+    members, starts = phase_members(stripes, colours, nnb, 1, 2)
     assert members.tolist() == [*range(4, 8), *range(12, 16), *range(20, 24)]
     assert members.dtype == np.uint64
     # a row's work is its pairs plus one: 44, 8 and 8. The heavy first stripe alone
     # (44 against 16) splits it better than a cut by particle counts, after stripe 3
     # (52 against 8)
     assert starts.tolist() == [0, 4, 12]
-    members, starts = phase_members(stripes, nnb, 0, 1)
+    members, starts = phase_members(stripes, colours, nnb, 0, 1)
     assert members.tolist() == [*range(0, 4), *range(8, 12), *range(16, 20)]
     assert starts.tolist() == [0, 12]
+
+
+@pytest.mark.parametrize("dim, side, phases", [(2, 30, 2), (3, 14, 6)])
+def test_rows_of_one_colour_never_reach_one_particle(dim, side, phases):
+    """Each phase's stripes write disjoint sets of particles (a row i and its listed j),
+    and every particle is in exactly one phase: what lets two threads share a phase."""
+    rng = np.random.default_rng(3)
+    x = rng.uniform(0.0, side * 0.1, (side**dim, dim))
+    radius = 0.25
+    grid = CellGrid(x, radius)
+    x = x[grid.order]
+    nbr, nnb = neighbour_list(x, grid, radius, 64, half=True)
+    stripes, colours = grid.stripe_bounds()
+    assert phase_count(colours) == phases
+    seen = np.zeros(len(x), np.int64)
+    for phase in range(phases):
+        members, _ = phase_members(stripes, colours, nnb, phase, 1)
+        seen[members.astype(np.int64)] += 1
+        owner = np.full(len(x), -1)
+        for k in np.nonzero(colours == phase)[0]:
+            rows = range(stripes[k], stripes[k + 1])
+            reached = {j for i in rows for j in [i, *nbr[i, :nnb[i]].tolist()]}
+            reached = np.fromiter(reached, np.int64)
+            assert np.all((owner[reached] == -1) | (owner[reached] == k)), (phase, k)
+            owner[reached] = k
+    assert np.all(seen == 1)

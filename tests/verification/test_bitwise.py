@@ -1,15 +1,17 @@
 """A refactoring of the SPH core must leave short AWJ runs bitwise identical.
 
 The digests in `awj_bitwise.json` are SHA-256 sums of every field of each run's last
-snapshot, written by `python tests/verification/test_bitwise.py --write`, last in the
-commit where the pair passes came to evaluate each pair once (2026-12-17): the sums are
-added in another order, so the last bits changed. A change of physics or numerics changes
-them on purpose: rewrite them in that commit and say so.
+snapshot, written by `python tests/verification/test_bitwise.py --write`. The 2D digests
+were last rewritten in the commit where the pair passes came to evaluate each pair once
+(2026-12-17), the 3D one where the 3D pair passes came to go by 6 colours of rows of
+cells (2026-12-21): each time the sums are added in another order, so the last bits
+changed. A change of physics or numerics changes them on purpose: rewrite them in that
+commit and say so.
 They hold for one machine type: numba compiles for the host CPU, and the libm variant
 can depend on it, so the file keeps one set of digests for each machine type (the CPU as
 LLVM names it, and numba's version) and `--write` replaces this machine's set only. On a
-machine it has no set for, the test is skipped with the types it has named. Write a new
-machine's set at a commit whose outputs another machine's set has checked.
+machine it has no set for, or a run its set lacks, the test is skipped with the reason.
+Write a new machine's set at a commit whose outputs another machine's set has checked.
 """
 
 import hashlib
@@ -54,6 +56,9 @@ def test_short_awj_run_is_bitwise_unchanged(name, tmp_path):
     if not runs:
         pytest.skip(f"digests written on {[s['machine'] for s in sets]}, this is {machine()}: "
                     f"write them here at a commit known to be right (--write)")
+    if name not in runs[0]:
+        pytest.skip(f"{machine()}'s digests have no {name}: its last rewrite was on "
+                    f"another machine type")
     assert digests(RUNS[name], tmp_path) == runs[0][name]
 
 

@@ -42,7 +42,7 @@ from awjpipe.sph.hourglass import hourglass_pair
 from awjpipe.sph.choices import INTERFACE_PAIR
 from awjpipe.sph.interface_viscosity import interface_approach
 from awjpipe.sph.kernels import norm, shape_f
-from awjpipe.sph.neighbours import phase_members
+from awjpipe.sph.neighbours import phase_count, phase_members
 from awjpipe.sph.stress_divergence import add_deviatoric_force, pressure_force
 from awjpipe.sph.tensor import add_outer, apply, load, outer_added, set_zero, store
 
@@ -71,9 +71,9 @@ def pair_rates(state, nb, table, opt, grad, out):
     is evaluated once, at its lower index, and its terms go to both particles
     (the momentum, the energy and the viscous heat are antisymmetric or symmetric in
     i and j; continuity and L take each side's own volume and direction). Two threads
-    never write one particle: the pass runs over the stripes of the neighbour grid
-    (`neighbours.CellGrid.stripe_bounds`) in two phases, even stripes and then odd ones, and a
-    stripe's pairs reach only itself and the next stripe. So the sums, and the results,
+    never write one particle: the pass runs over the rows of cells of the neighbour grid
+    one colour at a time (`neighbours.CellGrid.stripe_bounds`: 2 colours in 2D, 6 in 3D),
+    and no two rows of one colour reach the same particle. So the sums, and the results,
     are the same whatever the thread count."""
     # the kernel takes the groups' arrays one by one: a parallel loop can lose writes to
     # arrays that reach it inside a tuple (numba issues #5872, #7135; measured here too)
@@ -83,7 +83,7 @@ def pair_rates(state, nb, table, opt, grad, out):
 
 @pjit
 def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairState
-               nbr, nnb, stripes, table,                          # fields.Neighbours, table
+               nbr, nnb, stripes, colours, table,                 # fields.Neighbours, table
                kid, h, av_alpha, av_beta, av_interface, w_dx, as_exp, correct, hourglass,
                given, with_colour, plain,                         # fields.pair_options
                minv, L, own_gradient, colour, fill,               # fields.Gradients
@@ -114,8 +114,8 @@ def _pair_loop(x, v, mass, rho, p, c, s, R, mat,                  # fields.PairS
         de[i] = 0.0
         de_visc[i] = 0.0
         de_art[i] = 0.0
-    for phase in range(2):
-        members, starts = phase_members(stripes, nnb, phase, groups)
+    for phase in range(phase_count(colours)):
+        members, starts = phase_members(stripes, colours, nnb, phase, groups)
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]

@@ -8,8 +8,8 @@ from awjpipe.sph.choices import INTERFACE_PAIR
 
 # particle state the passes read; R is the artificial stress (artificial_stress.py)
 PairState = namedtuple("PairState", ["x", "v", "mass", "rho", "p", "c", "s", "R", "mat"])
-# stripes: neighbours.CellGrid.stripe_bounds, for the pair pass
-Neighbours = namedtuple("Neighbours", ["nbr", "nnb", "stripes"])
+# stripes and colours: neighbours.CellGrid.stripe_bounds, for the passes over pairs
+Neighbours = namedtuple("Neighbours", ["nbr", "nnb", "stripes", "colours"])
 # what the pre-pass (gradient_correction.solid_gradients) leaves for the pair pass
 Gradients = namedtuple("Gradients", ["minv", "m_own", "L", "own_gradient", "colour", "fill"])
 # the pair pass's outputs: density rate, acceleration, energy rate and its viscous and

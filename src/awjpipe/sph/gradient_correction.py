@@ -28,7 +28,7 @@ import numpy as np
 from awjpipe.jit import axes, njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.sph.kernels import SUPPORT, norm, shape_f
-from awjpipe.sph.neighbours import phase_members
+from awjpipe.sph.neighbours import phase_count, phase_members
 from awjpipe.sph.tensor import add_outer, invert_or_identity, set_identity, set_zero
 
 
@@ -44,17 +44,18 @@ def solid_gradients(state, nb, table, opt, grad):
     support that particles of its own material fill (on a 2D lattice with hdx 1.3: 0.99
     inside, 0.61 on a flat surface, 0.38 at a square corner, 0.19 in a grain of 2 x 2).
 
-    Each pair is evaluated once, at its lower index, over the stripes in two phases as
-    in equations.pair_rates, so the sums do not depend on the thread count."""
+    Each pair is evaluated once, at its lower index, over the stripes one colour at a time
+    as in equations.pair_rates, so the sums do not depend on the thread count."""
     # arrays one by one into the parallel kernel (numba issues #5872, #7135: see
     # equations.pair_rates)
     _gradient_loop(state.x, state.v, state.mass, state.rho, state.mat, nb.nbr, nb.nnb,
-                   nb.stripes, table, opt.kid, opt.h, opt.correct, opt.with_colour, *grad,
+                   nb.stripes, nb.colours, table, opt.kid, opt.h, opt.correct, opt.with_colour, *grad,
                    numba.get_num_threads(), axes(state.x))
 
 
 @pjit
-def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, correct, with_colour,
+def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, colours, table, kid, h, correct,
+                   with_colour,
                    minv, m_own, L, own_gradient, colour, fill,   # fields.Gradients
                    groups, axes):   # jit.axes
     n = x.shape[0]
@@ -75,8 +76,8 @@ def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, table, kid, h, corre
         set_zero(minv, i)
         set_zero(m_own, i)
         set_zero(L, i)
-    for phase in range(2):
-        members, starts = phase_members(stripes, nnb, phase, groups)
+    for phase in range(phase_count(colours)):
+        members, starts = phase_members(stripes, colours, nnb, phase, groups)
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]

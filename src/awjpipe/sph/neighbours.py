@@ -97,12 +97,20 @@ class CellGrid:
         self.order, self.start = _bin_and_sort(x, self.origin, self.inv_cell, self.dims)
 
     def stripe_bounds(self):
-        """Index bounds of the particles (sorted by `order`) in each layer of cells along
-        the slowest axis that has more than one (z in 3D; y in 2D and in a 3D grid one
-        cell thick): a particle's neighbours of higher index lie in its own stripe or
-        the next one."""
-        per_stripe = int(self.dims[0] * (self.dims[1] if self.dims[2] > 1 else 1))
-        return np.ascontiguousarray(self.start[::per_stripe])
+        """(bounds, colours): the index bounds of the particles (sorted by `order`) in each
+        row of cells along x, and each row's colour, so that no two rows of one colour
+        reach the same particle through the half list. A particle's listed neighbours lie
+        in its own row of cells or the next one (y + 1) of its layer, or in rows y - 1 to
+        y + 1 of the next layer (z + 1). So in 2D (and a 3D grid one cell thick) rows
+        of one parity never meet, and in 3D rows whose layer parity and y mod 3 agree:
+        6 colours, about dims[1] * dims[2] / 6 rows each. (Colouring whole layers, two
+        colours, left the 3D block of 19 683 particles 10 layers, 5 a colour, and two
+        threads at most 1.77x one on the pair passes; docs/performance.md.)"""
+        rows = np.arange(self.dims[1] * self.dims[2])
+        y, z = rows % self.dims[1], rows // self.dims[1]
+        colours = y % 2 if self.dims[2] == 1 else (z % 2) * 3 + y % 3
+        return (np.ascontiguousarray(self.start[::self.dims[0]]),
+                np.ascontiguousarray(colours, dtype=np.int64))
 
 
 @pjit
@@ -164,15 +172,21 @@ def neighbour_list(x: np.ndarray, grid: CellGrid, radius: float, width: int, hal
 
 
 @njit
-def phase_members(stripes, nnb, phase, groups):
-    """For a pass over each pair once, at its lower index, in two phases: the particles
-    of the stripes phase, phase + 2, ... (CellGrid.stripe_bounds; no two of them reach
-    the same particle), in index order, and where each of `groups` runs of them starts,
-    one run per thread. The runs are cut at the stripe bounds nearest to equal work, a
-    row's work taken as its nnb listed pairs plus one: by particle counts, the 2D
-    elastic block of 2e4 particles gave one thread 16 % more pairs than the other.
+def phase_count(colours):
+    """How many phases the stripes of `colours` (CellGrid.stripe_bounds) take."""
+    return colours.max() + 1 if colours.size > 0 else 0
+
+
+@njit
+def phase_members(stripes, colours, nnb, phase, groups):
+    """For a pass over each pair once, at its lower index, one colour at a time: the
+    particles of the stripes of colour `phase` (CellGrid.stripe_bounds; no two of them
+    reach the same particle), in index order, and where each of `groups` runs of them
+    starts, one run per thread. The runs are cut at the stripe bounds nearest to equal
+    work, a row's work taken as its nnb listed pairs plus one: by particle counts, the
+    2D elastic block of 2e4 particles gave one thread 16 % more pairs than the other.
     Which thread takes a stripe does not change the order of any particle's sums."""
-    ids = np.arange(phase, len(stripes) - 1, 2)
+    ids = np.nonzero(colours == phase)[0]
     ends = np.cumsum(stripes[ids + 1] - stripes[ids])   # members up to each stripe's end
     total = ends[-1] if len(ends) > 0 else 0
     members = np.empty(total, np.uint64)   # unsigned, as neighbour_list's rows

@@ -153,7 +153,7 @@ class Solver:
         pt.permute(grid.order)
         # each pair once, at its lower index (equations.pair_rates)
         self.nbr, self.nnb = neighbour_list(pt.x, grid, self.radius, self._width, half=True)
-        self.stripes = grid.stripe_bounds()
+        self.stripes, self.colours = grid.stripe_bounds()
         self._width = self.nbr.shape[1]
         self._x_at_build = pt.x.copy()
 
@@ -185,7 +185,7 @@ class Solver:
         artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
                           self._work, self._vecs)
         state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat)
-        nb = Neighbours(self.nbr, self.nnb, self.stripes)
+        nb = Neighbours(self.nbr, self.nnb, self.stripes, self.colours)
         grad = Gradients(self.minv, self.m_own, self.L, self.own_gradient, self.colour,
                          self.fill)
         opt = self.options
@@ -220,7 +220,7 @@ class Solver:
         start = pt.copy()
         self.rates()
         if self.num.strain_free_speed == "bulk":
-            mark_strain_free(pt.x, pt.mat, Neighbours(self.nbr, self.nnb, self.stripes),
+            mark_strain_free(pt.x, pt.mat, Neighbours(self.nbr, self.nnb, self.stripes, self.colours),
                              self.table, self.own_gradient, self.options.correct, self.h,
                              self.strain_free)
         dt, who, crit = time_step(pt.v, self.acc, pt.rho, pt.c, pt.mat, pt.kinematic,

@@ -20,7 +20,7 @@ import numba
 from awjpipe.jit import axes, njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.sph.kernels import SUPPORT
-from awjpipe.sph.neighbours import phase_members
+from awjpipe.sph.neighbours import phase_count, phase_members
 
 
 def mark_strain_free(x, mat, nb, table, own_gradient, correct, h, out):
@@ -28,13 +28,14 @@ def mark_strain_free(x, mat, nb, table, own_gradient, correct, h, out):
     and correct as the last rates evaluation left them (fields.Gradients,
     sph.gradient_correction); nb the solver's half list and its stripes
     (fields.Neighbours)."""
-    _mark_strain_free(x, mat, nb.nbr, nb.nnb, nb.stripes, table, own_gradient, correct, h, out,
+    _mark_strain_free(x, mat, nb.nbr, nb.nnb, nb.stripes, nb.colours, table, own_gradient,
+                      correct, h, out,
                       numba.get_num_threads(), axes(x))
 
 
 @pjit
-def _mark_strain_free(x, mat, nbr, nnb, stripes, table, own_gradient, correct, h, out, groups,
-                      axes):
+def _mark_strain_free(x, mat, nbr, nnb, stripes, colours, table, own_gradient, correct, h, out,
+                      groups, axes):
     n = x.shape[0]
     dim = len(axes)   # jit.axes
     radius2 = (SUPPORT * h) ** 2
@@ -44,10 +45,10 @@ def _mark_strain_free(x, mat, nbr, nnb, stripes, table, own_gradient, correct, h
     if correct:
         return
     # without the correction, a solid with a particle of its own material in its support
-    # resolves strain; a listed pair of one material clears both. The stripes in two
-    # phases, as in equations.pair_rates, so that no two threads write one particle.
-    for phase in range(2):
-        members, starts = phase_members(stripes, nnb, phase, groups)
+    # resolves strain; a listed pair of one material clears both. The stripes one colour
+    # at a time, as in equations.pair_rates, so that no two threads write one particle.
+    for phase in range(phase_count(colours)):
+        members, starts = phase_members(stripes, colours, nnb, phase, groups)
         for g in prange(groups):
             for t in range(starts[g], starts[g + 1]):
                 i = members[t]
