@@ -49,8 +49,8 @@ def solid_gradients(state, nb, table, opt, grad):
     # arrays one by one into the parallel kernel (numba issues #5872, #7135: see
     # equations.pair_rates)
     _gradient_loop(state.x, state.v, state.mass, state.rho, state.mat, nb.nbr, nb.nnb,
-                   nb.stripes, nb.colours, table, opt.kid, opt.h, opt.correct, opt.with_colour, *grad,
-                   numba.get_num_threads(), axes(state.x))
+                   nb.stripes, nb.colours, table, opt.kid, opt.h, opt.correct, opt.with_colour,
+                   *grad, numba.get_num_threads(), axes(state.x))
 
 
 @pjit

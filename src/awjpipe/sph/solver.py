@@ -179,13 +179,16 @@ class Solver:
         moved = max_displacement(self.particles.x, self._x_at_build)
         return 2.0 * moved > self.radius - SUPPORT * self.h
 
+    def _neighbours(self):
+        return Neighbours(self.nbr, self.nnb, self.stripes, self.colours)
+
     def rates(self):
         """Evaluate all rates of change at the current particle state."""
         pt = self.particles
         artificial_stress(self.table, pt.mat, pt.rho, pt.p, pt.s, self.dim, self.R,
                           self._work, self._vecs)
         state = PairState(pt.x, pt.v, pt.mass, pt.rho, pt.p, pt.c, pt.s, self.R, pt.mat)
-        nb = Neighbours(self.nbr, self.nnb, self.stripes, self.colours)
+        nb = self._neighbours()
         grad = Gradients(self.minv, self.m_own, self.L, self.own_gradient, self.colour,
                          self.fill)
         opt = self.options
@@ -220,9 +223,8 @@ class Solver:
         start = pt.copy()
         self.rates()
         if self.num.strain_free_speed == "bulk":
-            mark_strain_free(pt.x, pt.mat, Neighbours(self.nbr, self.nnb, self.stripes, self.colours),
-                             self.table, self.own_gradient, self.options.correct, self.h,
-                             self.strain_free)
+            mark_strain_free(pt.x, pt.mat, self._neighbours(), self.table, self.own_gradient,
+                             self.options.correct, self.h, self.strain_free)
         dt, who, crit = time_step(pt.v, self.acc, pt.rho, pt.c, pt.mat, pt.kinematic,
                                   self.strain_free, self.table, self.h, self.num.cfl,
                                   self.num.cfl_acceleration)
