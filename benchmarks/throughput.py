@@ -136,12 +136,14 @@ def measure(dim, n_target, thread_counts, repeats, steps, options=None):
                      "pair_interactions_per_s": 2 * pairs * steps_per_s,
                      "spread_particle_steps_per_s": [n * min(rates[t]), n * max(rates[t])]})
     base = thread_counts[0]
-    ratios = [{"dim": dim, "particles": rows[0]["particles"], "threads": t, "over": base,
-               "paired_ratio_median": statistics.median(paired(rates, t, base)),
-               "paired_ratios": paired(rates, t, base),
-               "bare_loop_ratio_median": statistics.median(paired(bare, t, base)),
-               "bare_loop_ratios": paired(bare, t, base)}
-              for t in thread_counts[1:]]
+    ratios = []
+    for t in thread_counts[1:]:
+        step_ratios, bare_ratios = paired(rates, t, base), paired(bare, t, base)
+        ratios.append({"dim": dim, "particles": rows[0]["particles"], "threads": t,
+                       "over": base, "paired_ratio_median": statistics.median(step_ratios),
+                       "paired_ratios": step_ratios,
+                       "bare_loop_ratio_median": statistics.median(bare_ratios),
+                       "bare_loop_ratios": bare_ratios})
     return rows, ratios
 
 
@@ -164,16 +166,16 @@ def main():
     for dim in args.dims:
         for size in args.sizes:
             steps = max(2, int(2e6 / size / (10 if dim == 3 else 1)))
-            made, paired = measure(dim, int(size), threads, args.repeats, steps, options)
+            made, gains = measure(dim, int(size), threads, args.repeats, steps, options)
             rows += made
-            ratios += paired
+            ratios += gains
             for row in made:
                 print(f"{dim}D n={row['particles']:>7d} threads={row['threads']} "
                       f"nb={row['neighbours_in_support']:.1f} "
                       f"particle-RHS/s={row['particle_rhs_per_s']:.3g} "
                       f"pairs/s={row['pair_interactions_per_s']:.3g} "
                       f"particle-steps/s={row['particle_steps_per_s']:.3g}", flush=True)
-            for r in paired:
+            for r in gains:
                 print(f"{dim}D n={r['particles']:>7d} {r['threads']} threads over {r['over']}: "
                       f"{r['paired_ratio_median']:.2f} (median of the rounds'; "
                       f"{r['paired_ratios'][0]:.2f}-{r['paired_ratios'][-1]:.2f}); the bare "

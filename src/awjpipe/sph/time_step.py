@@ -29,8 +29,7 @@ def mark_strain_free(x, mat, nb, table, own_gradient, correct, h, out):
     sph.gradient_correction); nb the solver's half list and its stripes
     (fields.Neighbours)."""
     _mark_strain_free(x, mat, nb.nbr, nb.nnb, nb.stripes, nb.colours, table, own_gradient,
-                      correct, h, out,
-                      numba.get_num_threads(), axes(x))
+                      correct, h, out, numba.get_num_threads(), axes(x))
 
 
 @pjit
