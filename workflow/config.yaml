@@ -5,4 +5,4 @@ seeds: "1"                # comma-separated seeds of every case point (ensembles
 verification: water_hammer,elastic_bar,oscillating_plate,rings,jh2_point,slip,spall
 out: results              # where outputs go
 study: conf/study/speed_vs_error.yaml   # the ladders of `snakemake speed_vs_error`
-benchmarks: full          # `snakemake benchmarks`: full (about 11 min, PySPH too) or quick
+benchmarks: full          # `snakemake benchmarks`: full (10-16 min, PySPH too) or quick

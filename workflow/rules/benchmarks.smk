@@ -1,4 +1,4 @@
-# The benchmarks, outside `all` (they take the whole machine for about 11 min on 2 cores):
+# The benchmarks, outside `all` (they take the whole machine for 10-16 min on 2 cores):
 #   snakemake benchmarks --cores 2                         # then add `--report FILE`
 #   snakemake benchmarks --cores 2 --config benchmarks=quick   # a minute, no PySPH
 # Each benchmark takes every core it is given, so none runs beside another job; each

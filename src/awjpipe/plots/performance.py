@@ -65,12 +65,13 @@ def _pysph_panel(ax, data):
         ax.bar([xi + 0.27 for xi, _ in sleep], [r["awjpipe_sleep"] for _, r in sleep], 0.27,
                label="awjpipe, workers sleep\n(OMP_WAIT_POLICY=PASSIVE)", color="C9")
     # the ratio judged: the median of each repeat's (analysis.benchmarks.pysph_rows)
+    # upright, so that the labels of neighbouring bars of similar height do not overlap
     for xi, r in zip(x, rows):
-        ax.text(xi, r["awjpipe"], f"{r.get('paired_ratio_median', r['ratio']):.2f}x",
-                ha="center", va="bottom", fontsize=7)
+        ax.text(xi, r["awjpipe"], f" {r.get('paired_ratio_median', r['ratio']):.2f}x",
+                ha="center", va="bottom", rotation=90, fontsize=7)
     for xi, r in sleep:
-        ax.text(xi + 0.27, r["awjpipe_sleep"], f"{r['sleep_paired_ratio_median']:.2f}x",
-                ha="center", va="bottom", fontsize=7)
+        ax.text(xi + 0.27, r["awjpipe_sleep"], f" {r['sleep_paired_ratio_median']:.2f}x",
+                ha="center", va="bottom", rotation=90, fontsize=7)
     # the impact pair is PySPH's impact example beside the AWJ scene: not the same physics
     names = {"rings": "rings", "impact": "impact / AWJ\n(other physics)"}
     ax.set_xticks(x, [f"{names[r['pair']]}\n{r['threads']} thr" for r in rows], fontsize=7)
@@ -79,7 +80,7 @@ def _pysph_panel(ax, data):
     ax.set_title(f"Beside PySPH (target {target:g}x on rings, 2 thr)\nbars: medians of "
                  f"{data['repeats']}; ratios: median of the repeats'", fontsize=8)
     top = max(max(r.get("awjpipe_sleep", 0.0), r["awjpipe"]) for r in rows)
-    ax.set_ylim(0, 1.45 * top)   # room for the legend above the bars
+    ax.set_ylim(0, 1.75 * top)   # room for the upright ratios and the legend above the bars
     ax.legend(fontsize=6, loc="upper left")
 
 
