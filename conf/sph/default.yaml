@@ -15,7 +15,7 @@ artificial_stress_exponent: 4   # integer n of f_ij^n (GMS 2001)
 neighbour_skin: 0.1        # fraction of the 2h support added to the search radius
 gradient_correction: false # corrected kernel gradient for solids: grad v, continuity, stress forces
 hourglass: 0.0             # damping of solid velocity the gradient does not explain (docs/model.md, "Kernel-corrected solids")
-threads: 0                 # 0 = one thread below 4000 particles, all cores above
+threads: 0                 # 0 = one thread below 500 particles (4000 with PASSIVE workers), all above
 strain_free_speed: bulk     # CFL speed of a solid that resolves no strain (a one-particle
                            # grain): bulk | longitudinal (bulk: 18 % fewer AWJ steps, the
                            # outputs within the seed scatter: docs/performance.md)

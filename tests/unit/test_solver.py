@@ -11,7 +11,7 @@ from awjpipe.materials import params as P
 from awjpipe.scenes.geometry import lattice
 from awjpipe.sph.numerics import Numerics
 from awjpipe.sph.particles import Particles
-from awjpipe.sph.solver import SERIAL_BELOW, SimulationError, Solver
+from awjpipe.sph.solver import SERIAL_BELOW, SimulationError, Solver, serial_below
 
 DX = 1.0e-5
 
@@ -96,7 +96,7 @@ def test_parallel_equals_serial(material, options):
 
 @pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
 def test_threads_zero_runs_small_sets_on_one_thread(material):
-    """sph.threads = 0 takes one thread below SERIAL_BELOW particles and every numba
+    """sph.threads = 0 takes one thread below serial_below() particles and every numba
     thread from there; a count that is given is kept whatever the size."""
     mats = [material("zro2")]
     rho = mats[0].density
@@ -106,7 +106,7 @@ def test_threads_zero_runs_small_sets_on_one_thread(material):
         return Particles.create(x, np.zeros_like(x), rho * DX**2, rho, 0)
 
     small, large = block(20), block(70)
-    assert small.n < SERIAL_BELOW <= large.n
+    assert small.n < min(SERIAL_BELOW.values()) and large.n >= max(SERIAL_BELOW.values())
     try:
         Solver(small, mats, DX, Numerics())
         assert numba.get_num_threads() == 1
@@ -116,6 +116,15 @@ def test_threads_zero_runs_small_sets_on_one_thread(material):
         assert numba.get_num_threads() == 2
     finally:
         numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+
+
+def test_the_serial_threshold_follows_the_wait_policy():
+    """Workers that sleep at once (OMP_WAIT_POLICY=PASSIVE, any case) must be woken for
+    each parallel kernel, so one thread serves larger sets than with spinning ones."""
+    passive = serial_below({"OMP_WAIT_POLICY": " passive "})
+    assert passive == serial_below({"OMP_WAIT_POLICY": "PASSIVE"}) == SERIAL_BELOW["passive"]
+    assert serial_below({}) == serial_below({"OMP_WAIT_POLICY": "ACTIVE"}) == SERIAL_BELOW["spin"]
+    assert SERIAL_BELOW["spin"] < passive
 
 
 def test_a_step_and_its_energy_sums_call_no_blas(material, monkeypatch):

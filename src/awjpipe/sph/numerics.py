@@ -23,7 +23,7 @@ class Numerics:
     neighbour_skin: float = 0.1      # extra search radius, fraction of 2h
     gradient_correction: bool = False  # corrected kernel gradient in the solids' pair terms
     hourglass: float = 0.0           # damping of the velocity the solids' gradient misses
-    threads: int = 0                 # 0 = one below solver.SERIAL_BELOW particles, else all
+    threads: int = 0                 # 0 = one below solver.serial_below() particles, else all
     strain_free_speed: str = "bulk"  # CFL speed of solids with L = 0 by construction
 
 

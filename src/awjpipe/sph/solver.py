@@ -17,6 +17,7 @@ state at the start of that step (the last good one) is restored and handed to th
 """
 
 import math
+import os
 import time
 
 import numba
@@ -37,8 +38,17 @@ from awjpipe.sph.neighbours import CellGrid, closest_pair, max_displacement, nei
 from awjpipe.sph.time_step import mark_strain_free, time_step
 
 
-# particles below which sph.threads = 0 runs on one thread (docs/performance.md)
-SERIAL_BELOW = 4000
+# particles below which sph.threads = 0 runs on one thread, by OpenMP wait policy: there
+# a second thread costs more than it saves (elastic block, 2026-12-21; docs/performance.md,
+# "How idle workers wait")
+SERIAL_BELOW = {"spin": 500, "passive": 4000}
+
+
+def serial_below(environ=os.environ):
+    """SERIAL_BELOW for this process's OMP_WAIT_POLICY. PASSIVE workers sleep at once, so
+    each parallel kernel pays to wake them; otherwise (libgomp's default) they spin first."""
+    policy = environ.get("OMP_WAIT_POLICY", "").strip().upper()
+    return SERIAL_BELOW["passive" if policy == "PASSIVE" else "spin"]
 
 
 def mass_weighted_sum(mass, values):
@@ -140,10 +150,9 @@ class Solver:
         self._vecs = np.zeros((n, 3, 3))
 
     def _set_threads(self):
-        """sph.threads, or with 0 one thread below SERIAL_BELOW particles and all above:
-        there waking the second thread for each parallel kernel costs more than it
-        saves (docs/performance.md)."""
-        threads = self.num.threads or (1 if self.particles.n < SERIAL_BELOW
+        """sph.threads, or with 0 one thread below serial_below() particles and all
+        above."""
+        threads = self.num.threads or (1 if self.particles.n < serial_below()
                                        else numba.config.NUMBA_NUM_THREADS)
         numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
 
