@@ -27,6 +27,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -54,17 +55,31 @@ def worker(tree, state, threads):
     tree = Path(tree).resolve()
     env = {**os.environ, "PYTHONPATH": str(tree / "src"), "NUMBA_NUM_THREADS": str(threads),
            "OPENBLAS_NUM_THREADS": "1", "PYTHONWARNINGS": "ignore"}
-    return subprocess.Popen([sys.executable, "-c", WORKER, str(Path(__file__).parent), state],
+    err = tempfile.TemporaryFile("w+")   # kept for failures; a pipe could fill and block
+    proc = subprocess.Popen([sys.executable, "-c", WORKER, str(Path(__file__).parent), state],
                             cwd=tree, env=env, text=True, stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+                            stdout=subprocess.PIPE, stderr=err)
+    proc.err = err
+    return proc
 
 
-def timed(proc, steps):
+def reply(proc, tree, what):
+    """The worker's next line; if it died instead, its stderr's tail, as the exit message."""
+    line = proc.stdout.readline()
+    if not line:
+        proc.wait()
+        proc.err.seek(0)
+        raise SystemExit(f"{tree}: the worker stopped before {what} (exit {proc.returncode}):\n"
+                         f"{proc.err.read()[-2000:]}")
+    return line
+
+
+def timed(proc, tree, steps):
     """Wall time [s] of `steps` steps in worker `proc`."""
     time.sleep(PAUSE_S)
     proc.stdin.write(f"{steps}\n")
     proc.stdin.flush()
-    return float(proc.stdout.readline())
+    return float(reply(proc, tree, "its steps"))
 
 
 def main():
@@ -80,15 +95,16 @@ def main():
     procs = [worker(args.old, args.state, args.threads),
              worker(args.new, args.state, args.threads)]
     counts = []
-    for tree, proc in zip((args.old, args.new), procs):
-        words = proc.stdout.readline().split()
-        if not words or words[0] != "ready":
+    trees = (args.old, args.new)
+    for tree, proc in zip(trees, procs):
+        words = reply(proc, tree, f"the {args.state} state").split()
+        if words[0] != "ready":
             raise SystemExit(f"{tree}: the worker did not reach the {args.state} state")
         counts.append(int(words[1]))
     times = ([], [])
     for r in range(args.rounds):
         for side in ((0, 1) if r % 2 == 0 else (1, 0)):
-            times[side].append(timed(procs[side], args.steps) / args.steps)
+            times[side].append(timed(procs[side], trees[side], args.steps) / args.steps)
         print(f"round {r + 1}/{args.rounds}: {1e3 * times[0][-1]:.2f} / "
               f"{1e3 * times[1][-1]:.2f} ms", file=sys.stderr, flush=True)
     for proc in procs:
