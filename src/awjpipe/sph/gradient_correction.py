@@ -54,8 +54,9 @@ def solid_gradients(state, nb, table, opt, grad):
 
 
 @pjit
-def _gradient_loop(x, v, mass, rho, mat, nbr, nnb, stripes, colours, table, kid, h, correct,
-                   with_colour,
+def _gradient_loop(x, v, mass, rho, mat,                      # of fields.PairState
+                   nbr, nnb, stripes, colours, table,         # fields.Neighbours, table
+                   kid, h, correct, with_colour,              # of fields.pair_options
                    minv, m_own, L, own_gradient, colour, fill,   # fields.Gradients
                    groups, axes):   # jit.axes
     n = x.shape[0]
