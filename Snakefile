@@ -41,7 +41,7 @@ include: "workflow/rules/benchmarks.smk"
 # On a cluster these run where snakemake runs, not as jobs: targets, config files, and
 # the stages that read small tables and take seconds (a queued job costs more than they
 # do). The SPH runs and the stages that read their particles or evolve a surface are jobs.
-localrules: all, sph_3d, speed_vs_error, setup, impact_setup, study_setup, scale, erosion_fit,
+localrules: all, sph_3d, speed_vs_error, setup, impact_setup, flow_setup, study_setup, scale, erosion_fit,
     claims, throughput, pit_top_view, profiles_by_angle, profiles_by_concentration,
     profiles_in_time, depth_vs_vz, erosion_rate_vs_angle, verification_summary,
     impact_library_figure, impact_table, two_scale_scale, two_scale_erosion_fit,
@@ -51,6 +51,8 @@ localrules: all, sph_3d, speed_vs_error, setup, impact_setup, study_setup, scale
 
 wildcard_constraints:
     run="[0-9a-f]{12}",
+    flow="[0-9a-f]{12}",
+    variant="[A-Za-z0-9_.-]+",
     case="[A-Za-z0-9]+",
 
 
@@ -60,4 +62,5 @@ rule all:
         FIGURES,
         f"{OUT}/report/claims.csv",
         f"{OUT}/two_scale/summary.csv",
+        f"{OUT}/two_scale/sensitivity.csv",
         f"{OUT}/report/throughput.csv",

@@ -14,6 +14,8 @@ dx_3d: 20.0e-6              # m, spacing of the 3D SPH run (case pit3d, target s
 duration_3d: 1.0e-6        # s, its simulated duration
 grain_spacings: 4           # spacings across the grain of the impact library (scene impact)
 process_dx: 5.0e-06            # m, cells of the two-scale surface's section
+flow_dx: 10.0e-06                # m, spacing of the water-only flow runs (scene flow)
+flow_duration: 4.0e-06          # s, their simulated duration (the average: its second half)
 process_dx_3d: 1.0e-05         # m, cells of its 3D surface
 reductions:                # what this level leaves out, keyed by the speed_vs_error
                            # variant that measures it (conf/study/speed_vs_error.yaml)

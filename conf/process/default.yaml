@@ -3,12 +3,27 @@
 # efficiency eta carry the coating surface to the experiment's times. The cells of the
 # surface are the fidelity's (fidelity.process_dx, fidelity.process_dx_3d).
 footprint:
-  source: nozzle           # nozzle: ballistic grains across the nozzle at the jet's speed and
-                           # angle; sph: the AWJ run's grain arrivals (docs/two-scale.md says why
-                           # the nozzle's is the default)
+  source: tracked          # tracked: grains tracked through the jet's SPH water flow
+                           # (process.tracking); nozzle: ballistic grains across the nozzle at
+                           # the jet's speed and angle; sph: the AWJ runs' grain arrivals
   reading: number          # Table 3's concentration as the abrasive's share of the jet's
                            # volume (number of equal SPH particles; paper sec. 2.2.1) or mass
   min_arrivals: 5          # source sph: fewer arrivals in a run and the nozzle's is used
+  class_width_deg: 2.5     # source tracked: strikes grouped by direction in bins this wide
+tracking:                  # source tracked: grains through the jet's averaged water flow
+  grains: 10000            # per angle (their statistics move < 2 % from half to all)
+  seed: 1                  # positions across the nozzle and sizes
+  drag: schiller_naumann   # none | stokes | schiller_naumann | clift_gauvin
+  fluid_acceleration: true # the water's pressure gradient and added mass (density ratio 3.4)
+  median_diameter_m: 25.0e-6   # the impact library's grain (docs/two-scale.md, "Grain size")
+  geometric_sd: 1.08       # log-normal sizes, the widest FEPA F220's band admits (>= 50 %
+                           # within 0.94-1.06 of the median) scaled to this median
+  divergence_deg: 0.0      # full angle the grains spread at from the nozzle
+  source_diameter_m: null  # where the grains leave from (null: the nozzle's diameter)
+  max_strikes: 5           # strikes tracked per grain (first, rebounds)
+  cutoff_speed_m_s: 30.0   # a rebound slower than this is not tracked (removal ~ v^2)
+  contact_radius: 0.5      # of the grain's diameter: its centre strikes this far from the surface
+  water_viscosity_pa_s: 1.0e-3   # of the particle Reynolds number (water at 20 C)
 half_width: 800.0e-6       # m: the surface modelled spans |x| (and |y|) <= this
 cfl: 0.5                   # of the evolution's explicit step
 shadowing: true            # no flux where the surface hides a point from the jet
@@ -21,3 +36,11 @@ calibration:               # eta is fitted to this one datum; everything else is
   depth_m: 120.0e-6        # m: the experiment's profiles of all angles cross at this depth
   angle_deg: 90.0          # for datum max_depth: the run whose deepest point is depth_m
   source: "paper sec. 3.1: all profiles cross near (700 um, 120 um) and (1600 um, 120 um)"
+sensitivity:               # the report's footprint table: the pipeline's footprint (first
+                           # row) beside these, each with its own eta (overrides of
+                           # process.footprint and process.tracking)
+  nozzle: {footprint: {source: nozzle}}
+  grains_12.5um: {tracking: {median_diameter_m: 12.5e-6}}
+  grains_50um: {tracking: {median_diameter_m: 50.0e-6}}
+  source_400um: {tracking: {source_diameter_m: 400.0e-6}}
+  source_800um: {tracking: {source_diameter_m: 800.0e-6}}

@@ -17,9 +17,13 @@ from awjpipe.config.compose import compose_config, sweep_params
 CASES = ("A", "B", "C", "pit3d")
 DESCRIPTIVE = ("name", "reductions", "dx_3d", "duration_3d")
 # fidelity keys of the two-scale model: no AWJ run reads them
-TWO_SCALE_FIDELITY = ("grain_spacings", "impact_grid", "process_dx", "process_dx_3d")
-# the fidelity keys the impact scene reads
+TWO_SCALE_FIDELITY = ("grain_spacings", "impact_grid", "process_dx", "process_dx_3d", "flow_dx",
+                      "flow_duration", "footprint_variants")
+# the fidelity keys the impact and the flow scene read
 IMPACT_FIDELITY = ("dim", "grain_spacings", "wall_layers")
+FLOW_FIDELITY = ("dim", "flow_dx", "flow_duration", "wall_layers")
+# the jet of an AWJ run that its flow run copies
+FLOW_FROM_AWJ = ("angle", "speed", "nozzle_diameter", "standoff", "prefill_gap")
 SEQUENCE_PATCH = ("patch_width", "patch_depth", "impact_spread")   # scene keys a sequence sets
 IMPACT_KEYS = {"angles", "speeds", "seeds", "reference_speed", "sizes", "size_angles",
                "size_seeds", "sequence", "criterion", "law", "bootstrap"}
@@ -33,6 +37,8 @@ def physics(cfg):
     the pit3d case, which copies them into dx and duration)."""
     if cfg["scene"]["name"] == "impact":
         fidelity = {k: cfg["fidelity"][k] for k in IMPACT_FIDELITY}
+    elif cfg["scene"]["name"] == "flow":
+        fidelity = {k: cfg["fidelity"][k] for k in FLOW_FIDELITY}
     else:
         fidelity = {k: v for k, v in cfg["fidelity"].items()
                     if k not in DESCRIPTIVE + TWO_SCALE_FIDELITY}
@@ -70,6 +76,38 @@ def plan(fidelity, seeds=(1,)):
                          "concentration": cfg["scene"]["concentration"], "seed": seed}
                 cases[case].append((rid, point))
     return {"runs": runs, "cases": cases}
+
+
+def flow_plan(fidelity, awj_runs, refine=1):
+    """The water-only flow runs (scene flow) that the tracked footprint needs: one per
+    distinct jet of the AWJ runs (`plan(...)["runs"]`), over the flat coating, at the
+    fidelity's flow spacing / `refine`: {"runs": {flow_id: config}, "of_run": {awj
+    run_id: flow_id}}."""
+    base = compose_config(("scene=flow", f"fidelity={fidelity}"))
+    base["fidelity"]["flow_dx"] = base["fidelity"]["flow_dx"] / refine
+    runs, of_run = {}, {}
+    for rid, awj in awj_runs.items():
+        scene = {**base["scene"], **{k: awj["scene"][k] for k in FLOW_FROM_AWJ}}
+        cfg = {**base, "scene": scene}
+        fid = run_id(cfg)
+        runs.setdefault(fid, {**physics(cfg), "case": {"name": "flow"}})
+        of_run[rid] = fid
+    return {"runs": runs, "of_run": of_run}
+
+
+def footprint_variants(fidelity):
+    """The footprint variants of process.sensitivity that a fidelity runs
+    (`fidelity.footprint_variants`; all where it is null), in their order."""
+    cfg = compose_config((f"fidelity={fidelity}",))
+    variants = dict(cfg["process"].get("sensitivity") or {})
+    chosen = cfg["fidelity"].get("footprint_variants")
+    if chosen is None:
+        return variants
+    unknown = sorted(set(chosen) - set(variants))
+    if unknown:
+        raise ConfigError(f"fidelity.footprint_variants: allowed names of process.sensitivity "
+                          f"{sorted(variants)}, got {unknown[0]!r}")
+    return {name: variants[name] for name in variants if name in chosen}
 
 
 def impact_settings(fidelity, fidelity_overrides=()):

@@ -12,7 +12,7 @@ from awjpipe.plan import impact_plan, plan
 from conftest import REPO, planned_jobs, snakemake
 FIGURES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration", "profiles_in_time",
            "erosion_rate_vs_angle", "verification_summary", "impact_library"]
-MODELS = ["sph_paper", "sph_physical", "two_scale"]
+MODELS = ["sph_paper", "sph_physical", "two_scale", "two_scale_nozzle"]
 
 
 @pytest.mark.slow
@@ -31,6 +31,12 @@ def test_whole_dag_produces_figures_and_claims(pipeline):
     assert "no pit" not in depth["measured_two_scale"]
     summary = pd.read_csv(out / "test" / "two_scale" / "summary.csv").set_index("quantity")
     assert float(summary.loc["eta", "value"]) > 0
+    # the footprint's sensitivity table: the pipeline's (tracked) footprint, then the
+    # variants the test fidelity runs, each with its own eta
+    table = pd.read_csv(out / "test" / "two_scale" / "sensitivity.csv")
+    assert list(table["variant"]) == ["tracked (pipeline)", "nozzle"]
+    assert (table["eta"] > 0).all() and table["eta"].nunique() == 2
+    assert table["crossing_separation_m"].notna().all()
     # the report's throughput: each AWJ run of the cases (the 3D run is not in `all`),
     # then the impact library as a whole; the rates are the runs' own measurements
     speed = pd.read_csv(out / "test" / "report" / "throughput.csv")
@@ -173,7 +179,9 @@ def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
     jobs = plan_after_edit(cfg, "conf/process/default.yaml",
                            lambda text: replace_once(text, b"depth_m: 120.0e-6", b"depth_m: 100.0e-6"))
     assert jobs["calibrate"] == 1 and jobs["evolve"] == 7 and jobs["claims"] == 1
-    assert not {"simulate", "impact_run", "profiles", "impact_table", "verify"} & set(jobs)
+    assert jobs["footprint_variant"] == 1 and jobs["footprint_sensitivity"] == 1
+    assert not {"simulate", "impact_run", "profiles", "impact_table", "verify", "flow_run",
+                "track"} & set(jobs)
 
 
 @pytest.mark.slow
@@ -185,8 +193,26 @@ def test_default_dry_run_lists_every_target(tmp_path):
     assert jobs["simulate"] == 5 and jobs["verify"] == 7 and jobs["setup"] == 5
     # the impact library: 6 angles x 3 speeds x 3 seeds, 2 sizes x 3 angles, 3 sequences
     assert jobs["impact_run"] == 54 + 6 + 3 and jobs["evolve"] == 7 and jobs["footprint"] == 5
+    # the tracked footprint: one flow run and one tracking per angle, and the five
+    # footprints of the sensitivity table beside the pipeline's
+    assert jobs["flow_run"] == 4 and jobs["track"] == 4 and jobs["footprint_variant"] == 5
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text
+
+
+def test_snakemake_lint_finds_nothing():
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=REPO,
+                          capture_output=True, text=True, timeout=300)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0 and "Lints for" not in text, text
+
+
+def test_the_reports_first_page_names_every_model_of_the_claims_table():
+    from awjpipe.analysis.claims import MODELS
+    text = (REPO / "workflow" / "report" / "workflow.rst").read_text()
+    for column in MODELS:
+        assert f"``{column}``" in text, column
+    assert "two-scale" in text.lower() and "η" in text
 
 
 def test_a_misspelt_or_out_of_range_config_is_refused():

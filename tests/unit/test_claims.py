@@ -6,7 +6,7 @@ import xarray as xr
 from awjpipe.analysis.claims import _crossing_row, crossings
 
 
-def case_b(depths, x0=700e-6, d0=120e-6, shuffle=False):
+def case_b(depths, x0=450e-6, d0=120e-6, shuffle=False):
     """Parabolic pits of the given depths, all through (+-x0, d0) unless d0 is None."""
     x = np.linspace(-2000e-6, 2000e-6, 801)
     heights, widths = [], []
@@ -30,9 +30,22 @@ def test_crossings_of_two_lines():
 
 
 def test_profiles_through_common_points_cross_there():
+    # the paper's points, (700, 120) and (1600, 120) um, are +-450 um about their midpoint
     row = _crossing_row(case_b([150e-6, 200e-6, 300e-6, 400e-6], shuffle=True), "physical")
     assert row["verdict"] == "holds", row
-    assert "-700" in row["measured"] and "700" in row["measured"]
+    assert "(-450, 120)" in row["measured"] and "(450, 120)" in row["measured"]
+
+
+def test_crossings_at_the_right_x_but_too_shallow_do_not_hold():
+    row = _crossing_row(case_b([150e-6, 200e-6, 300e-6, 400e-6], d0=60e-6), "physical")
+    assert row["verdict"] == "does not hold" and "(450, 60)" in row["measured"], row
+
+
+def test_crossings_at_the_right_depth_but_too_close_together_do_not_hold():
+    row = _crossing_row(case_b([150e-6, 200e-6, 300e-6, 400e-6], x0=140e-6), "physical")
+    assert row["verdict"] == "does not hold" and "(140, 120)" in row["measured"], row
+    row = _crossing_row(case_b([150e-6, 200e-6, 300e-6, 400e-6], x0=380e-6), "physical")
+    assert row["verdict"] == "holds", row          # 70 um off: inside 25 % of 900 um
 
 
 def test_nested_profiles_do_not_cross():

@@ -19,7 +19,7 @@ def brittle(k=K, v90=2.0):
 def test_flat_surface_recedes_at_eta_q_v_sin_exactly(angle):
     eta, q, v90 = 0.5, 3.0, 2.0
     ham = Hamiltonian(brittle(v90=v90), angle)
-    heights, _ = evolve(Grid(np.linspace(0.0, 1.0, 51)), Jet(angle, q, math.inf), ham, eta,
+    heights, _ = evolve(Grid(np.linspace(0.0, 1.0, 51)), [(Jet(angle, q, math.inf), ham)], eta,
                         [1.0, 2.5])
     rate = eta * q * v90 * math.sin(math.radians(angle)) ** (K + 1)
     np.testing.assert_allclose(heights, -rate * np.array([[1.0], [2.5]]) * np.ones((2, 51)),
@@ -32,7 +32,7 @@ def test_tilted_plane_keeps_its_slope_and_recedes_at_its_local_rate(slope):
     s, c = math.sin(math.radians(angle)), math.cos(math.radians(angle))
     ham = Hamiltonian(brittle(), angle)
     x = np.linspace(-1.0, 1.0, 101)
-    heights, _ = evolve(Grid(x), Jet(angle, 1.0, math.inf), ham, 1.0, [1.0], h0=slope * x)
+    heights, _ = evolve(Grid(x), [(Jet(angle, 1.0, math.inf), ham)], 1.0, [1.0], h0=slope * x)
     flux = s - c * slope                      # sin(alpha) sqrt(1 + p^2)
     sin_alpha = flux / math.sqrt(1.0 + slope**2)
     expected = -2.0 * sin_alpha**K * flux
@@ -43,8 +43,8 @@ def test_plane_facing_away_from_the_jet_does_not_move():
     angle = 30.0
     slope = 1.2 * math.tan(math.radians(angle))   # steeper than the jet: faces away
     x = np.linspace(-1.0, 1.0, 101)
-    heights, _ = evolve(Grid(x), Jet(angle, 1.0, math.inf), Hamiltonian(brittle(), angle), 1.0,
-                        [1.0], h0=slope * x)
+    classes = [(Jet(angle, 1.0, math.inf), Hamiltonian(brittle(), angle))]
+    heights, _ = evolve(Grid(x), classes, 1.0, [1.0], h0=slope * x)
     assert np.array_equal(heights[0], slope * x)
 
 
@@ -87,7 +87,7 @@ def test_mask_edge_converges_to_the_self_similar_solution():
     errors = []
     for n in (200, 400, 800):
         x = (np.arange(n) + 0.5) / n * 2.0 - 0.5
-        heights, _ = evolve(Grid(x), Jet(90.0, 1.0, math.inf), ham, 1.0, [1.0],
+        heights, _ = evolve(Grid(x), [(Jet(90.0, 1.0, math.inf), ham)], 1.0, [1.0],
                             mask=(x > 0).astype(float))
         errors.append(np.abs(heights[0] - mask_edge_profile(x, K)[0]).sum() * 2.0 / n)
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
@@ -104,7 +104,7 @@ def test_stationary_gaussian_jet_deepens_at_e0_t_with_its_volume_booked():
     ham = Hamiltonian(brittle(v90=v90), 90.0)
     axis = np.linspace(-6.0, 6.0, 241)
     times = [1e-4, 2e-4]
-    heights, diag = evolve(Grid(axis, axis), jet, ham, eta, times)
+    heights, diag = evolve(Grid(axis, axis), [(jet, ham)], eta, times)
     e0 = eta * v90
     np.testing.assert_allclose(-heights[:, 120, 120], e0 * np.array(times), rtol=1e-5)
     np.testing.assert_allclose(diag["removed"], eta * jet.rate * v90 * np.array(times), rtol=1e-6)
@@ -115,7 +115,8 @@ def test_stationary_gaussian_centre_depth_falls_behind_e0_t_once_a_pit_forms():
     0.76 and 0.55 at E0 t = 1, 3 and 6 sigma (a grid-converged check value)."""
     jet = Jet(90.0, 2.0 * math.pi, 1.0)
     x = np.linspace(-12.0, 12.0, 1601)
-    heights, _ = evolve(Grid(x), jet, Hamiltonian(brittle(v90=1.0), 90.0), 1.0, [1.0, 3.0, 6.0])
+    heights, _ = evolve(Grid(x), [(jet, Hamiltonian(brittle(v90=1.0), 90.0))], 1.0,
+                         [1.0, 3.0, 6.0])
     ratio = -heights[:, 800] / np.array([1.0, 3.0, 6.0])
     np.testing.assert_allclose(ratio, [0.999, 0.76, 0.55], atol=0.004)
 
@@ -127,11 +128,11 @@ def test_3d_centreline_approaches_the_exact_section():
     jet = Jet(90.0, 2.0 * math.pi * sigma**2, sigma)
     ham = Hamiltonian(brittle(v90=1.0), 90.0)
     x = np.linspace(-5.0, 5.0, 2001)
-    exact = evolve(Grid(x), jet, ham, 1.0, [2.0])[0][0, 1000]
+    exact = evolve(Grid(x), [(jet, ham)], 1.0, [2.0])[0][0, 1000]
     gaps = []
     for n in (41, 81):
         axis = np.linspace(-5.0, 5.0, n)
-        centre = evolve(Grid(axis, axis), jet, ham, 1.0, [2.0])[0][0, n // 2, n // 2]
+        centre = evolve(Grid(axis, axis), [(jet, ham)], 1.0, [2.0])[0][0, n // 2, n // 2]
         gaps.append(abs(centre - exact))
     assert gaps[1] < 0.6 * gaps[0]
 
@@ -145,3 +146,86 @@ def test_shadow_mask_hides_points_below_an_upstream_lip():
     hidden = h[8] - (x[8] - x[:8]) * tan30 > h[:8]
     assert np.array_equal(chi[:8] == 0.0, hidden) and hidden.any() and chi[8:].all()
     assert shadow_mask(x, h, 90.0).all()
+
+
+def _evolve_one_jet(grid, jet, ham, eta, times, cfl=0.5, shadowing=True):
+    """The solver's loop as it was before grain classes (one jet), kept to check that
+    one class reproduces it bit for bit."""
+    from awjpipe.twoscale.evolution import _rate_2d, _shadow, _slopes, _slopes_eno2
+    section = grid.y is None
+    shape = grid.x.shape if section else (grid.x.size, grid.y.size)
+    h = np.zeros(shape)
+    X = grid.x if section else grid.x[:, None] * np.ones(shape)
+    Y = None if section else np.ones(shape) * grid.y[None, :]
+    dx = grid.dx
+    dy = None if section else float(grid.y[1] - grid.y[0])
+    out, t = [], 0.0
+    for t_out in times:
+        while t < t_out * (1 - 1e-12):
+            q = eta * jet.flux(X, h, Y) * np.ones(shape)
+            if shadowing:
+                q = q * _shadow(grid, h, jet.angle_deg, section)
+            q_max = float(q.max())
+            if section:
+                rate = q * ham.engquist_osher(*_slopes(h, dx, 0))
+                bound = ham.bound_x / dx
+            else:
+                slopes = _slopes_eno2(h, dx, 0) + _slopes_eno2(h, dy, 1)
+                rate = q * _rate_2d(slopes, ham)
+                bound = ham.bound_x_2d / dx + ham.bound_y / dy
+            dt = t_out - t if q_max <= 0 else min(cfl / (q_max * bound), t_out - t)
+            if not section:
+                stage = h - dt * rate
+                slopes = _slopes_eno2(stage, dx, 0) + _slopes_eno2(stage, dy, 1)
+                rate = 0.5 * (rate + q * _rate_2d(slopes, ham))
+            h = h - dt * rate
+            t += dt
+        out.append(h.copy())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("three_d", [False, True])
+def test_one_grain_class_reproduces_the_single_jet_solver_bit_for_bit(three_d):
+    """An offset 30 deg Gaussian jet cutting a pit (shadowing on, as in the pipeline)."""
+    jet = Jet(30.0, 2.0 * math.pi * 0.09, 0.3, 0.1)
+    ham = Hamiltonian(brittle(v90=8.0), 30.0)
+    axis = np.linspace(-3.0, 3.0, 41 if three_d else 161)
+    grid = Grid(axis, axis) if three_d else Grid(axis)
+    times = [0.5, 2.0]
+    reference = _evolve_one_jet(grid, jet, ham, 1.0, times)
+    heights, _ = evolve(grid, [(jet, ham)], 1.0, times)
+    assert np.array_equal(heights, reference)
+    assert reference[-1].min() < -0.5                        # a pit, not a flat surface
+
+
+def test_classes_along_one_direction_add_up_to_one_jet():
+    """Two classes of the same direction and width with rates a and b erode as one of
+    rate a + b (to 1e-6: the stack tabulates V on a 0.01 deg grid and takes its own CFL
+    steps)."""
+    law = Hamiltonian(brittle(v90=1.0), 60.0)
+    x = np.linspace(-4.0, 4.0, 161)
+    one, _ = evolve(Grid(x), [(Jet(60.0, 3.0, 1.0), law)], 1.0, [2.0])
+    two, _ = evolve(Grid(x), [(Jet(60.0, 1.0, 1.0), law), (Jet(60.0, 2.0, 1.0), law)], 1.0,
+                    [2.0])
+    np.testing.assert_allclose(two, one, rtol=1e-6, atol=1e-12)
+
+
+def test_mirrored_classes_cut_a_mirrored_pit():
+    """Classes at 60 and 120 deg (the second arriving from -x) of equal rate cut a pit
+    symmetric about x = 0; one class alone cuts the mirror image of the other."""
+    x = np.linspace(-4.0, 4.0, 161)            # symmetric about 0
+    left = [(Jet(60.0, 1.0, 1.0), Hamiltonian(brittle(v90=1.0), 60.0))]
+    right = [(Jet(120.0, 1.0, 1.0), Hamiltonian(brittle(v90=1.0), 120.0))]
+    a, _ = evolve(Grid(x), left, 1.0, [3.0])
+    b, _ = evolve(Grid(x), right, 1.0, [3.0])
+    # to the Engquist-Osher tables' interpolation, which is not mirror-symmetric
+    np.testing.assert_allclose(b[0], a[0][::-1], rtol=1e-7, atol=1e-9)
+    both, _ = evolve(Grid(x), left + right, 1.0, [3.0])
+    np.testing.assert_allclose(both[0], both[0][::-1], rtol=1e-7, atol=1e-9)
+    assert a[0].min() < -0.2 and np.argmin(a[0]) != np.argmin(b[0])
+
+
+def test_shadow_mask_of_a_jet_from_minus_x_is_the_mirror_image():
+    x = np.linspace(-1.0, 1.0, 41)
+    h = -np.maximum(0.0, 0.5 - np.abs(x)) * 2.0          # a V pit
+    np.testing.assert_array_equal(shadow_mask(x, h, 150.0), shadow_mask(x, h, 30.0)[::-1])

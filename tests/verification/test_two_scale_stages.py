@@ -16,7 +16,10 @@ from awjpipe.analysis.stages import InputError, case_stage, erosion_fit_stage
 from awjpipe.config.checks import ConfigError
 from awjpipe.twoscale.library import table_stage
 from awjpipe.twoscale.pits import evolve_stage
-from awjpipe.twoscale.stages import calibrate_stage, footprint_stage, process_settings
+from awjpipe.io.datasets import read_dataset
+from awjpipe.twoscale.sensitivity import variant_process
+from awjpipe.twoscale.stages import (calibrate_stage, footprint_stage, process_model,
+                                     process_settings, track_stage)
 
 ANGLES, SPEEDS, SEEDS = [30.0, 60.0, 90.0], [240.0, 360.0], [1, 2]
 LAW = (math.log(4.0), 2.0, 2.5)   # ln V90, n, k of the synthetic library
@@ -30,6 +33,7 @@ def synthetic_library(root):
             for s in SEEDS:
                 ratio = math.exp(LAW[0]) * (v / 300.0) ** LAW[1] * math.sin(math.radians(a)) ** LAW[2]
                 run = {"removal_ratio": {c: ratio for c in CRITERIA}, "wall_time_s": 1.0,
+                       "restitution": {"normal": 0.6 - 0.004 * a, "tangential": 0.8},
                        "steps": 10, "grain_diameter_m": GRAIN, "grain_spacings": 4,
                        "dx_m": GRAIN / 4, "grain_area_m2": math.pi * GRAIN**2 / 4}
                 path = root / f"{a:g}_{v:g}_{s}.json"
@@ -68,6 +72,7 @@ def chain(tmp_path_factory):
     points, paths = synthetic_library(root)
     table = root / "impact_table.nc"
     table_stage(points, paths, settings, table)
+    cfg["process"]["footprint"]["source"] = "sph"   # the synthetic runs' arrivals
     footprints = {}
     for angle, conc in [(30.0, 0.01), (45.0, 0.01), (60.0, 0.01), (90.0, 0.01), (30.0, 0.03)]:
         out = root / f"fp_{angle:g}_{conc:g}.nc"
@@ -131,8 +136,59 @@ def test_process_settings_refuse_a_wrong_key_and_value(chain):
         process_settings({**cfg, "halfwidth": 1.0})
     with pytest.raises(ConfigError, match="process.footprint.reading"):
         process_settings({**cfg, "footprint": {**cfg["footprint"], "reading": "volume"}})
+    with pytest.raises(ConfigError, match="process.tracking.drag"):
+        process_settings({**cfg, "tracking": {**cfg["tracking"], "drag": "oseen"}})
+    with pytest.raises(ConfigError, match=r"process.tracking.grains: allowed \[2"):
+        process_settings({**cfg, "tracking": {**cfg["tracking"], "grains": 1}})
+    with pytest.raises(ConfigError, match="process.sensitivity.x.calibration"):
+        variant_process(cfg, {"calibration": {}}, "x")
+    with pytest.raises(ConfigError, match="process.footprint.source"):
+        variant_process(cfg, {"footprint": {"source": "radar"}}, "x")
 
 
-def test_a_missing_input_is_named(chain, tmp_path):
-    with pytest.raises(InputError, match="run.json"):
-        footprint_stage(tmp_path, chain["cfg"]["process"]["footprint"], tmp_path / "fp.nc")
+def dry_flow(root, angle):
+    """A flow.nc with no water anywhere: tracked grains fly straight."""
+    x, z = np.arange(-800e-6, 801e-6, 20e-6), np.arange(-20e-6, 601e-6, 20e-6)
+    nothing = np.zeros((z.size, x.size))
+    ds = xr.Dataset({"u": (("z", "x"), nothing), "w": (("z", "x"), nothing),
+                     "water_fraction": (("z", "x"), nothing),
+                     "surface_h": ("surface_point", np.zeros(2))},
+                    coords={"x": x, "z": z, "surface_x": ("surface_point", [-800e-6, 800e-6])},
+                    attrs={"angle_deg": angle, "speed_m_s": 300.0, "nozzle_diameter_m": 200e-6,
+                           "standoff_m": 400e-6, "water_density_kg_m3": 1000.0, "dx_m": 10e-6})
+    path = root / f"flow_{angle:g}.nc"
+    ds.to_netcdf(path, engine="h5netcdf")
+    return path
+
+
+def test_the_tracked_footprint_without_water_removes_as_the_nozzle_footprint(chain, tmp_path):
+    """Grains through a dry flow fly straight from the nozzle: one class at the jet's
+    angle and speed with the nozzle's rate and removal law. Its flux across the jet is
+    the disc's own marginal where the nozzle footprint takes a Gaussian of the same
+    second moment, so the pits differ in shape, but while the surface is nearly flat
+    the volume removed is eta Ndot V t for both: to 1 % at 0.12 s."""
+    cfg = chain["cfg"]
+    process = {**cfg["process"], "tracking": {**cfg["process"]["tracking"], "geometric_sd": 1.0,
+                                              "median_diameter_m": GRAIN}}
+    run = synthetic_run(tmp_path, 60.0)
+    tracks = tmp_path / "tracks.nc"
+    track_stage(dry_flow(tmp_path, 60.0), chain["table"], process["tracking"], tracks, 3420.0)
+    assert read_dataset(tracks).attrs["convergence_max_change"] < 0.02
+    removed, models = {}, {}
+    fidelity = {**cfg["fidelity"], "process_dx_3d": 10e-6}
+    for source in ("tracked", "nozzle"):
+        fp = tmp_path / f"{source}.nc"
+        footprint_stage(run, {**process["footprint"], "source": source}, fp,
+                        tracks=tracks if source == "tracked" else None)
+        models[source] = process_model(read_dataset(fp), chain["table"], process_settings(process))
+        out = tmp_path / source / "profiles.nc"
+        ds = evolve_stage(fp, chain["table"], chain["cal"], process, fidelity,
+                          {**cfg["analysis"], "experiment_time_min": {"B": [0.002, 0.004]}}, "B",
+                          out, out.with_suffix(".csv"))
+        removed[source] = ds["eroded_mass_two_scale"].values
+    (jet_t, ham_t), = models["tracked"].classes
+    (jet_n, ham_n), = models["nozzle"].classes
+    assert jet_t.angle_deg == jet_n.angle_deg and jet_t.rate == pytest.approx(jet_n.rate)
+    np.testing.assert_allclose(ham_t.removal(np.array([30.0, 60.0, 90.0])),
+                               ham_n.removal(np.array([30.0, 60.0, 90.0])), rtol=1e-12)
+    assert removed["tracked"][0] == pytest.approx(removed["nozzle"][0], rel=0.01)

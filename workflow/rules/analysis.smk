@@ -65,6 +65,10 @@ rule claims:
         two_b=f"{OUT}/two_scale/cases/B/scaled.nc",
         two_c=f"{OUT}/two_scale/cases/C/scaled.nc",
         two_fit=f"{OUT}/two_scale/analysis/erosion_fit.nc",
+        # the nozzle footprint's column, where the sensitivity table runs it
+        **({f"nozzle_{case.lower()}": f"{TWO}/sensitivity/nozzle/cases/{case}/scaled.nc"
+            for case in "ABC"} | {"nozzle_fit": f"{TWO}/sensitivity/nozzle/analysis/erosion_fit.nc"}
+           if "nozzle" in VARIANTS else {}),
         code="src/awjpipe/analysis/claims.py",
     output:
         csv=report(f"{OUT}/report/claims.csv", caption="../report/claims.rst",

@@ -48,14 +48,15 @@ rule benchmark_vs_pysph:
         + ["benchmarks/vs_pysph.py", "benchmarks/provenance.py"],
     output:
         f"{BENCH}/vs_pysph.json",
+    params:
+        venv=f"{ROOT}/benchmarks/pysph-venv",
     threads: lambda wildcards: workflow.cores
     log:
         f"{BENCH}/logs/vs_pysph.log",
     conda:
         "../envs/awjpipe.yaml"
     shell:
-        "python benchmarks/vs_pysph.py --venv {ROOT}/benchmarks/pysph-venv --out {output}"
-        " > {log} 2>&1"
+        "python benchmarks/vs_pysph.py --venv {params.venv} --out {output} > {log} 2>&1"
 
 
 rule benchmark_table:

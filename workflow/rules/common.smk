@@ -6,8 +6,8 @@ from pathlib import Path
 
 from awjpipe.cost import describe, estimate, threads_for
 from awjpipe.io.atomic import timing_path
-from awjpipe.plan import (awj_numerics_overrides, plan, study_fidelity, study_plan,
-                          two_scale_study_plan)
+from awjpipe.plan import (awj_numerics_overrides, flow_plan, footprint_variants, plan,
+                          study_fidelity, study_plan, two_scale_study_plan)
 
 # A run depends on the SPH core, the materials, the I/O, the compile flags (jit.py) and
 # its own scene's modules, so a change to one verification scene reruns that scene alone.
@@ -15,7 +15,8 @@ CORE_CODE = sorted(glob.glob("src/awjpipe/sph/*.py") + glob.glob("src/awjpipe/ma
                    + glob.glob("src/awjpipe/io/*.py")) + [
     "src/awjpipe/jit.py", "src/awjpipe/scenes/common.py", "src/awjpipe/scenes/geometry.py"]
 SCENE_MODULES = {"awj": ["awj", "inlet", "outflow", "arrivals"],
-                 "impact": ["impact", "awj", "inlet", "outflow", "arrivals"]}
+                 "impact": ["impact", "awj", "inlet", "outflow", "arrivals"],
+                 "flow": ["flow", "inlet", "outflow"]}
 
 
 def scene_code(scene):
@@ -27,6 +28,13 @@ TWO = f"{OUT}/two_scale"
 # impact runs are named by a hash of their physics, so every fidelity and the study
 # share one pool of them
 IMPACTS = f"{ROOT}/impacts"
+# the water-only flow runs of the tracked footprint, a pool named by their physics too
+FLOWS = flow_plan(FIDELITY, PLAN["runs"])
+FINE_FLOWS = flow_plan(FIDELITY, PLAN["runs"], refine=2)   # the flow's resolution check
+VARIANTS = footprint_variants(FIDELITY)   # the footprint sensitivity table's rows
+FLOW_RUNS = f"{ROOT}/flows"
+FLOW_CODE = scene_code("flow")
+ABRASIVE_DENSITY = next(iter(PLAN["runs"].values()))["scene"]["materials"]["abrasive"]["density"]
 IMPACT_CODE = scene_code("impact") + ["src/awjpipe/analysis/removal.py",
                                       "src/awjpipe/analysis/profiles.py"]
 TWO_SCALE_CODE = sorted(glob.glob("src/awjpipe/twoscale/*.py"))
@@ -48,6 +56,28 @@ def run_resources(config_of):
     return {"mem_mb": lambda w, threads: cost(w.run, threads)["mem_mb"],
             "runtime": lambda w, threads: cost(w.run, threads)["runtime_min"],
             "estimate": lambda w, threads: describe(cost(w.run, threads), threads)}
+
+
+def impact_config(run):
+    """An impact run's config: the pipeline's library or, only when asked, the study's."""
+    return IMPACT["runs"][run] if run in IMPACT["runs"] else TWO_SCALE_STUDY()["runs"][run]
+
+
+def two_scale_profiles(case):
+    return [f"{TWO}/cases/{case}/runs/{run}/profiles.nc" for run in case_runs(case)]
+
+
+def flows_and_tracks(flows):
+    """flow.nc, tracks.nc, ... of a flow plan's runs in the order of their angles."""
+    runs = sorted(flows["runs"], key=lambda f: flows["runs"][f]["scene"]["angle"])
+    return [path for f in runs for path in (f"{FLOW_RUNS}/{f}/flow.nc", f"{TWO}/tracks/{f}.nc")]
+
+
+def run_tracks(wildcards):
+    """The tracks of an AWJ run's jet, where the footprint is the tracked one."""
+    if PROCESS["footprint"]["source"] != "tracked":
+        return []
+    return [f"{TWO}/tracks/{FLOWS['of_run'][wildcards.run]}.nc"]
 
 
 def case_runs(case):

@@ -1,15 +1,7 @@
-# The two-scale model (docs/two-scale.md): SPH grain impacts (impact library) and the
-# AWJ runs' grain arrivals (footprints) carried to the experiment's times by the
-# surface-evolution equation, with eta calibrated to one datum (conf/process).
-
-
-def impact_config(run):
-    """An impact run's config: the pipeline's library or, only when asked, the study's."""
-    return IMPACT["runs"][run] if run in IMPACT["runs"] else TWO_SCALE_STUDY()["runs"][run]
-
-
-def two_scale_profiles(case):
-    return [f"{TWO}/cases/{case}/runs/{run}/profiles.nc" for run in case_runs(case)]
+# The two-scale model (docs/two-scale.md, docs/footprint.md): SPH grain impacts (impact
+# library) and the grains tracked through the jet's SPH water flow (flows, tracks,
+# footprints) carried to the experiment's times by the surface-evolution equation, with
+# eta calibrated to one datum (conf/process); the footprint's sensitivity table.
 
 
 rule impact_setup:
@@ -64,10 +56,62 @@ rule impact_table:
         "../scripts/impact_table.py"
 
 
+rule flow_setup:
+    output:
+        f"{FLOW_RUNS}/{{flow}}/config.yaml",
+    params:
+        resolved=lambda w: json.dumps({**FLOWS["runs"], **FINE_FLOWS["runs"]}[w.flow],
+                                      sort_keys=True),
+    log:
+        f"{FLOW_RUNS}/logs/setup/{{flow}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/setup.py"
+
+
+rule flow_run:
+    input:
+        config=f"{FLOW_RUNS}/{{flow}}/config.yaml",
+        code=FLOW_CODE,
+    output:
+        flow=f"{FLOW_RUNS}/{{flow}}/flow.nc",
+        run=f"{FLOW_RUNS}/{{flow}}/run.json",
+    params:
+        outdir=lambda w: f"{FLOW_RUNS}/{w.flow}",
+    threads: 1
+    log:
+        f"{FLOW_RUNS}/logs/run/{{flow}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    shell:
+        "NUMBA_NUM_THREADS={threads} awjpipe-simulate {input.config} {params.outdir} > {log} 2>&1"
+
+
+rule track:
+    input:
+        flow=f"{FLOW_RUNS}/{{flow}}/flow.nc",
+        table=f"{TWO}/impact_table.nc",
+        code=TWO_SCALE_CODE,
+    output:
+        f"{TWO}/tracks/{{flow}}.nc",
+    params:
+        tracking=PROCESS["tracking"],
+        abrasive_density=ABRASIVE_DENSITY,
+    threads: 1
+    log:
+        f"{TWO}/logs/track/{{flow}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/track.py"
+
+
 rule footprint:
     input:
         run=f"{OUT}/runs/{{run}}/run.json",
         config=f"{OUT}/runs/{{run}}/config.yaml",
+        tracks=run_tracks,
         code=TWO_SCALE_CODE,
     output:
         f"{TWO}/footprints/{{run}}.nc",
@@ -197,3 +241,68 @@ rule impact_library_figure:
         "../envs/awjpipe.yaml"
     script:
         "../scripts/figure.py"
+
+
+rule footprint_variant:
+    input:
+        flows=[f"{FLOW_RUNS}/{flow}/flow.nc" for flow in sorted(FLOWS["runs"])],
+        runs=[f"{OUT}/runs/{run}/{name}" for run in sorted({r for case in "ABC"
+                                                           for r in case_runs(case)})
+              for name in ("run.json", "config.yaml")],
+        table=f"{TWO}/impact_table.nc",
+        code=TWO_SCALE_CODE + ANALYSIS_CODE,
+    output:
+        f"{TWO}/sensitivity/{{variant}}/point.json",
+        [f"{TWO}/sensitivity/{{variant}}/cases/{case}/scaled.nc" for case in "ABC"],
+        f"{TWO}/sensitivity/{{variant}}/analysis/erosion_fit.nc",
+    params:
+        overrides=lambda w: VARIANTS[w.variant],
+        process=PROCESS,
+        fidelity=PROCESS_CELLS,
+        analysis=ANALYSIS,
+        flows={FLOWS["runs"][flow]["scene"]["angle"]: f"{FLOW_RUNS}/{flow}/flow.nc"
+               for flow in FLOWS["runs"]},
+        case_runs={case: [f"{OUT}/runs/{run}" for run in case_runs(case)] for case in "ABC"},
+        out=lambda w: f"{TWO}/sensitivity/{w.variant}",
+    log:
+        f"{TWO}/logs/sensitivity/{{variant}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/footprint_variant.py"
+
+
+rule footprint_sensitivity:
+    input:
+        points=[f"{TWO}/sensitivity/{v}/point.json" for v in VARIANTS],
+        two_b=f"{TWO}/cases/B/scaled.nc",
+        two_c=f"{TWO}/cases/C/scaled.nc",
+        two_fit=f"{TWO}/analysis/erosion_fit.nc",
+        calibration=f"{TWO}/calibration.json",
+        code=TWO_SCALE_CODE,
+    output:
+        report(f"{TWO}/sensitivity.csv", caption="../report/footprint_sensitivity.rst",
+               category="Two-scale model"),
+    params:
+        default=PROCESS["footprint"]["source"],
+    log:
+        f"{TWO}/logs/sensitivity.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/footprint_sensitivity.py"
+
+
+rule flow_resolution:
+    input:
+        coarse=flows_and_tracks(FLOWS),
+        fine=flows_and_tracks(FINE_FLOWS),
+        code=TWO_SCALE_CODE,
+    output:
+        f"{TWO}/flow_resolution.csv",
+    log:
+        f"{TWO}/logs/flow_resolution.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/flow_resolution.py"

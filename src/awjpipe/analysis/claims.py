@@ -29,6 +29,8 @@ MODELS = {  # claims column: (files' model, criterion)
     "sph_paper": ("sph", "paper"),           # SPH direct, the paper's density criterion
     "sph_physical": ("sph", "physical"),     # SPH direct, D = 1 and detached
     "two_scale": ("two_scale", "two_scale"),  # the two-scale model at experiment time
+    # ... with the ballistic footprint from the nozzle, where the pipeline's is tracked
+    "two_scale_nozzle": ("two_scale_nozzle", "two_scale"),
 }
 
 
@@ -87,10 +89,12 @@ def evaluate_models(files):
     """One verdict and one measurement column per model of MODELS; `files` maps each
     model's file set ("sph", "two_scale") to its (case A, case B, case C, fit) paths,
     the fit taken under that column's criterion where the mapping gives one per
-    column (key "<column>")."""
+    column (key "<column>"); a model with no files has no column."""
     table = None
     for column, (source, criterion) in MODELS.items():
-        paths = files.get(column) or files[source]
+        paths = files.get(column) or files.get(source)
+        if paths is None:   # a model the run did not compute
+            continue
         result = evaluate(*paths, criterion=criterion).rename(
             columns={"verdict": f"verdict_{column}", "measured": f"measured_{column}"})
         table = result if table is None else table.merge(result, on="claim", sort=False)
@@ -110,11 +114,16 @@ def crossings(x, d_a, d_b, threshold):
     return out
 
 
-def _crossing_row(b, criterion, cluster=0.25):
-    """Paper sec. 3.1: the profiles of all angles meet near one point on each flank
-    (there: (700, 120) and (1600, 120) um). Holds when every pair of final profiles
-    crosses on both sides of the jet axis and, on each side, the crossings lie within
-    `cluster` x the widest pit's width of their median."""
+PAPER_CROSSINGS_M = ((700e-6, 120e-6), (1600e-6, 120e-6))   # paper sec. 3.1, (x, depth)
+
+
+def _crossing_row(b, criterion, tolerance=0.25):
+    """Paper sec. 3.1: the profiles of all angles "coincide at coordinates around
+    (700 um, 120 um), and (1600 um, 120 um)", a point on each flank. Holds when every
+    pair of final profiles crosses on both sides of the jet axis and each crossing lies
+    within `tolerance` of the paper's point: its depth within 25 % of 120 um, its x
+    within 25 % of the points' separation (900 um) of the paper's point, taken
+    relative to the midpoint of the two (the paper's x has another origin)."""
     claim = "profiles cross near a transition angle around 45 deg"
     last = b.isel(snapshot=-1)
     x = b["x_experiment"].values
@@ -126,7 +135,9 @@ def _crossing_row(b, criterion, cluster=0.25):
     if flat:
         return _row(claim, False, f"no pit deeper than {threshold * 1e6:g} µm at "
                                   f"{', '.join(flat)} deg: no profiles to cross")
-    width = float(np.nanmax(last[f"width_{criterion}_experiment"].values))
+    (x_left, d_left), (x_right, d_right) = PAPER_CROSSINGS_M
+    half = 0.5 * (x_right - x_left)
+    target = {"left": (-half, d_left), "right": (half, d_right)}
     sides = {"left": [], "right": []}
     missing = []
     for i in range(len(angles)):
@@ -134,16 +145,21 @@ def _crossing_row(b, criterion, cluster=0.25):
             xs = np.array(crossings(x, depth[i], depth[j], threshold))
             for side, sel in (("left", xs < 0), ("right", xs > 0)):
                 if sel.any():
-                    sides[side].append(float(xs[sel][0]))
+                    xc = float(xs[sel][0])
+                    sides[side].append((xc, float(np.interp(xc, x, depth[i]))))
                 else:
                     missing.append(f"{angles[i]:g}/{angles[j]:g} {side}")
-    spread = {s: (max(abs(np.array(v) - np.median(v))) if v else np.inf) for s, v in sides.items()}
-    holds = not missing and all(spread[s] <= cluster * width for s in sides)
-    text = "; ".join(f"{s}: crossings at x = {', '.join(f'{v * 1e6:.0f}' for v in sides[s])} µm "
-                     f"(experiment scale)" for s in sides)
+    near = all(abs(xc - target[s][0]) <= tolerance * 2 * half
+               and abs(dc - target[s][1]) <= tolerance * target[s][1]
+               for s in sides for xc, dc in sides[s])
+    holds = not missing and near
+    text = "; ".join(f"{s}: crossings at (x, depth) = "
+                     f"{', '.join(f'({xc * 1e6:.0f}, {dc * 1e6:.0f})' for xc, dc in sides[s])} µm"
+                     f" (paper ({target[s][0] * 1e6:+.0f}, {target[s][1] * 1e6:.0f}) µm about "
+                     f"the midpoint)" for s in sides)
     if missing:
         text += f"; pairs that do not cross: {', '.join(missing)}"
-    return _row(claim, holds, text + f"; widest pit {width * 1e6:.0f} µm")
+    return _row(claim, holds, text + f"; tolerance {tolerance:.0%} of depth and separation")
 
 
 def write_claims(table, csv_path, rst_path):

@@ -28,8 +28,12 @@ class FidelitySchema:
     duration_3d: float = MISSING    # s, its simulated duration
     grain_spacings: int = MISSING   # spacings across the impact library's grain (scene impact)
     impact_grid: Dict[str, Any] = field(default_factory=dict)   # over conf/impact's grid
+    # the rows of process.sensitivity this fidelity runs (None: all)
+    footprint_variants: Optional[List[str]] = None
     process_dx: float = MISSING     # m, cells of the two-scale surface's section
     process_dx_3d: float = MISSING  # m, cells of its 3D surface
+    flow_dx: float = MISSING        # m, spacing of the water-only flow runs (scene flow)
+    flow_duration: float = MISSING  # s, their simulated duration
     # what this level leaves out: {speed_vs_error variant that measures it: description}
     reductions: Dict[str, str] = field(default_factory=dict)
 

@@ -1,8 +1,8 @@
 """Scenes runnable as `awjpipe-run scene=<name>`; each `run(cfg, outdir)` returns
 the metrics that the CLI writes to metrics.json."""
 
-from awjpipe.scenes import (awj, elastic_bar, impact, jh2_point, oscillating_plate, rings, slip,
-                            spall, water_hammer)
+from awjpipe.scenes import (awj, elastic_bar, flow, impact, jh2_point, oscillating_plate, rings,
+                            slip, spall, water_hammer)
 
 SCENES = {
     "water_hammer": water_hammer.run,
@@ -14,4 +14,5 @@ SCENES = {
     "spall": spall.run,
     "awj": awj.run,
     "impact": impact.run,
+    "flow": flow.run,
 }

@@ -18,7 +18,8 @@ of the patch times cos alpha, leaving room for an oblique grain to slide.
 
 Each impact runs for `duration` x d / (v sin alpha) after contact (d / v_n is the
 time the grain takes to cross its own diameter at its normal speed), then the
-removal volumes are measured. With `impacts` N > 1 the patch takes a sequence of
+removal volumes and the grain's velocity (its restitution, for the tracked
+footprint's rebounds) are measured. With `impacts` N > 1 the patch takes a sequence of
 impacts, each at a random offset within +-`impact_spread` diameters: between two,
 the rubble (the default criterion) is flushed, the grain and water are taken out and
 the coating is brought to rest (between two strikes at one spot the real process
@@ -180,7 +181,7 @@ def run(cfg, outdir):
                 volumes = removal_volumes(p.x[coat], p.v[coat], p.damage[coat], p.rho[coat],
                                           rho0, dx, out_volume)
                 record = {"impact": k + 1, "time_s": solver.t, "x_m": float(centre),
-                          "flight_s": flight,
+                          "flight_s": flight, "grain_velocity_after_m_s": grain_velocity(p),
                           **{f"{c}_m2": volumes[c] for c in CRITERIA}}
                 if s["impacts"] > 1:
                     flushed_total += _flush(solver, rho0, dx)
@@ -198,6 +199,7 @@ def run(cfg, outdir):
         "grain_area_m2": grain_area,
         "removal_m2": {c: first[f"{c}_m2"] for c in CRITERIA},
         "removal_ratio": {c: first[f"{c}_m2"] / grain_area for c in CRITERIA},
+        "restitution": restitution(first["grain_velocity_after_m_s"], s["speed"], s["angle"]),
         "units": "m^2 per metre of depth (2D); ratio: to the grain's cross-section",
         "particle_steps_per_s": solver.particle_steps / wall if wall > 0 else 0.0,
         "min_pair_distance_dx": solver.min_pair_distance / dx,
@@ -206,6 +208,23 @@ def run(cfg, outdir):
     })
     write_json(outdir / "run.json", report)
     return {"metrics": {}, "run": report}
+
+
+def grain_velocity(p):
+    """The grain's mass-weighted mean velocity [m/s] (its particles' momentum / mass)."""
+    grain = p.mat == ABRASIVE
+    return (p.mass[grain] @ p.v[grain] / p.mass[grain].sum()).tolist()
+
+
+def restitution(after, speed, angle_deg):
+    """Normal and tangential restitution of the first strike on the flat patch (normal
+    +z): e_n = v_z' / (v sin alpha), e_t = v_x' / (-v cos alpha), from the grain's
+    velocity at the run's end (NaN for e_t at normal incidence)."""
+    a = math.radians(angle_deg)
+    tangential = speed * math.cos(a)
+    return {"normal": after[1] / (speed * math.sin(a)),
+            "tangential": -after[0] / tangential if tangential > 1e-9 * speed else math.nan,
+            "note": "grain velocity 'duration' x d / v_n after contact, carrier water included"}
 
 
 def _flush(solver, rho0, dx):

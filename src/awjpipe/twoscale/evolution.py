@@ -44,14 +44,19 @@ def smooth_positive(y, eps=SMOOTH_SIN):
 
 @dataclass
 class Jet:
-    """A stationary jet: angle to the surface [deg] and its grain flux q(r) normal to
-    itself, a Gaussian of total rate `rate` [grains/s] and width `sigma` [m] centred
-    `offset` [m] from the axis in the jet's plane, toward +x on the surface
-    (`sigma` = inf: uniform flux `rate` per m^2, for the closed-form checks)."""
+    """A stationary jet, or one class of a footprint's grains: angle to the surface
+    [deg] (above 90: arriving from -x) and its grain flux q(r, y) normal to itself, of
+    total rate `rate` [grains/s]. Across the jet's line through the origin, in its
+    plane (r, toward +x on the surface), q is a Gaussian of width `sigma` [m] centred
+    at `offset` [m], or the tabulated density `profile` (r [m], density [1/m]); across
+    that plane (y), a Gaussian of width `sigma_y` (None: a round Gaussian jet of
+    `sigma`). `sigma` = inf: uniform flux `rate` per m^2, for the closed-form checks."""
     angle_deg: float
     rate: float
     sigma: float
     offset: float = 0.0
+    sigma_y: float | None = None
+    profile: tuple | None = None
 
     @property
     def direction(self):
@@ -63,8 +68,18 @@ class Jet:
         if not math.isfinite(self.sigma):
             return np.full(np.shape(x), self.rate)
         cx, cz = self.direction
+        if self.profile is not None:
+            sigma_y = self.sigma if self.sigma_y is None else self.sigma_y
+            across = 1.0 if y is None else np.exp(-0.5 * y * y / sigma_y**2)
+            density = np.interp(-cz * x + cx * h - self.offset, *self.profile, left=0.0,
+                                right=0.0)
+            return self.rate * density * across / (math.sqrt(2.0 * math.pi) * sigma_y)
         # signed in-plane distance from the axis through the origin, less the offset
         r2 = (-cz * x + cx * h - self.offset) ** 2
+        if self.sigma_y is not None:
+            across = 1.0 if y is None else np.exp(-0.5 * y * y / self.sigma_y**2)
+            return (self.rate / (2.0 * math.pi * self.sigma * self.sigma_y)
+                    * np.exp(-0.5 * r2 / self.sigma**2) * across)
         if y is not None:
             r2 = r2 + y * y
         return self.rate / (2.0 * math.pi * self.sigma**2) * np.exp(-0.5 * r2 / self.sigma**2)
@@ -113,10 +128,13 @@ class Hamiltonian:
                 safety * float(np.max(np.abs(np.gradient(g, p, axis=1)))))
 
 def shadow_mask(x, h, angle_deg):
-    """chi along the last axis: 1 where no point further toward +x stands above the
-    ray from the point to the jet (rising at the jet's angle toward +x)."""
-    if angle_deg >= 90.0:
+    """chi along the last axis: 1 where no point on the jet's side stands above the
+    ray from the point to the jet (for angles below 90 deg it rises at the jet's angle
+    toward +x; above 90, toward -x, the mirror image)."""
+    if angle_deg == 90.0:
         return np.ones_like(h)
+    if math.cos(math.radians(angle_deg)) < 0.0:
+        return shadow_mask(-x[..., ::-1], h[..., ::-1], 180.0 - angle_deg)[..., ::-1]
     g = h - x * math.tan(math.radians(angle_deg))
     ahead = np.maximum.accumulate(g[..., ::-1], axis=-1)[..., ::-1]
     blocked = np.concatenate([ahead[..., 1:], np.full(g.shape[:-1] + (1,), -np.inf)], axis=-1)
@@ -133,8 +151,11 @@ class Grid:
         return float(self.x[1] - self.x[0])
 
 
-def evolve(grid, jet, hamiltonian, eta, times, h0=None, cfl=0.5, mask=None, shadowing=True):
-    """Heights at each of `times` [s] from h0 (default flat at 0).
+def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=True):
+    """Heights at each of `times` [s] from h0 (default flat at 0), under the grains of
+    `classes`, a list of (Jet, Hamiltonian): each arrives along its own direction, with
+    its own incidence on the local surface and its own shadowing, and the surface
+    recedes at the sum of their rates (one class: the stationary jet).
 
     Returns (heights (len(times), *shape), diagnostics: steps, dt_max, removed volume
     booked by the scheme at each output time, max |grad h|). `mask` (same shape) is 1
@@ -147,27 +168,26 @@ def evolve(grid, jet, hamiltonian, eta, times, h0=None, cfl=0.5, mask=None, shad
     dx = grid.dx
     dy = None if section else float(grid.y[1] - grid.y[0])
     weight = np.ones(shape) if mask is None else np.asarray(mask, float)
+    source = OneClass(*classes[0]) if len(classes) == 1 else ClassStack(classes)
     out, booked, t, steps, dt_max, slope_max = [], [], 0.0, 0, 0.0, 0.0
     removed = 0.0
     cell = dx if section else dx * dy
     for t_out in times:
         while t < t_out * (1 - 1e-12):
-            q = eta * jet.flux(X, h, Y) * weight
+            q = source.flux(X, h, Y, eta, weight)
             if shadowing:
-                q = q * _shadow(grid, h, jet.angle_deg, section)
-            q_max = float(q.max())
+                q = q * source.shadow(grid, h, section)
             if section:
-                rate = q * hamiltonian.engquist_osher(*_slopes(h, dx, 0))
-                bound = hamiltonian.bound_x / dx
+                rate = source.rate(q, _slopes(h, dx, 0))
+                speed = source.speed(q, dx)
             else:
-                slopes = _slopes_eno2(h, dx, 0) + _slopes_eno2(h, dy, 1)
-                rate = q * _rate_2d(slopes, hamiltonian)
-                bound = hamiltonian.bound_x_2d / dx + hamiltonian.bound_y / dy
-            dt = t_out - t if q_max <= 0 else min(cfl / (q_max * bound), t_out - t)
+                rate = source.rate(q, _slopes_eno2(h, dx, 0) + _slopes_eno2(h, dy, 1))
+                speed = source.speed(q, dx, dy)
+            dt = t_out - t if speed <= 0 else min(cfl / speed, t_out - t)
             if not section:   # Heun's method (TVD Runge-Kutta 2), as the ENO2 slopes want
                 stage = h - dt * rate
                 slopes = _slopes_eno2(stage, dx, 0) + _slopes_eno2(stage, dy, 1)
-                rate = 0.5 * (rate + q * _rate_2d(slopes, hamiltonian))
+                rate = 0.5 * (rate + source.rate(q, slopes))
             h = h - dt * rate
             removed += dt * float(rate.sum()) * cell
             t += dt
@@ -179,6 +199,100 @@ def evolve(grid, jet, hamiltonian, eta, times, h0=None, cfl=0.5, mask=None, shad
     return np.array(out), {"steps": steps, "dt_max_s": dt_max, "removed": np.array(booked),
                            "max_slope": slope_max,
                            "overhang": slope_max > math.tan(math.radians(TABLE_ANGLE_DEG))}
+
+
+class OneClass:
+    """One class (a stationary jet) of `evolve`: its exact Hamiltonian at every cell."""
+
+    def __init__(self, jet, hamiltonian):
+        self.jet, self.ham = jet, hamiltonian
+
+    def flux(self, X, h, Y, eta, weight):
+        return eta * self.jet.flux(X, h, Y) * weight
+
+    def shadow(self, grid, h, section):
+        return _shadow(grid, h, self.jet.angle_deg, section)
+
+    def rate(self, q, slopes):
+        """q G: Engquist-Osher on (backward, forward) slopes in 1D, Lax-Friedrichs on
+        (backward, forward in x, then y) in 2D."""
+        if len(slopes) == 2:
+            return q * self.ham.engquist_osher(*slopes)
+        return q * _rate_2d(slopes, self.ham)
+
+    def speed(self, q, dx, dy=None):
+        """Bound of |d(rate)/d(slope)| / spacing, for the CFL step."""
+        if dy is None:
+            return float(q.max()) * (self.ham.bound_x / dx)
+        return float(q.max()) * (self.ham.bound_x_2d / dx + self.ham.bound_y / dy)
+
+
+class ClassStack:
+    """Several classes of `evolve` at once, their fields stacked along a first axis: the
+    same G per class (V(alpha) from a table on a 0.01 deg grid, linear between), so a
+    step costs a few array operations whatever the number of classes (the fluxes are
+    each class's own); the CFL bound is the largest over the cells of the classes'
+    summed bounds."""
+
+    ALPHA_STEP = 0.01   # deg
+
+    def __init__(self, classes):
+        self.jets, hams = zip(*classes)
+        self.angles = np.array([j.angle_deg for j in self.jets])
+        a = np.radians(self.angles)
+        self.s, self.c = np.sin(a), np.cos(a)
+        alpha = np.arange(0.0, 90.0 + 0.5 * self.ALPHA_STEP, self.ALPHA_STEP)
+        self.removal = np.stack([h.removal(alpha) for h in hams])
+        self.p_table = hams[0].p_table
+        self.g_minus = np.stack([h.g_minus_table for h in hams])
+        self.bound_x = np.array([h.bound_x for h in hams])
+        self.bound_x_2d = np.array([h.bound_x_2d for h in hams])
+        self.bound_y = np.array([h.bound_y for h in hams])
+
+    def _col(self, v, ndim):
+        return v.reshape((-1,) + (1,) * ndim)
+
+    def flux(self, X, h, Y, eta, weight):
+        return np.stack([eta * j.flux(X, h, Y) * weight for j in self.jets])
+
+    def shadow(self, grid, h, section):
+        return np.stack([_shadow(grid, h, a, section) for a in self.angles])
+
+    def _g(self, px, py=0.0):
+        norm = np.sqrt(1.0 + px * px + py * py)
+        sin_a = (self._col(self.s, np.ndim(px)) - self._col(self.c, np.ndim(px)) * px) / norm
+        alpha = np.degrees(np.arcsin(np.clip(sin_a, 0.0, 1.0))) / self.ALPHA_STEP
+        k = np.minimum(alpha.astype(np.int64), self.removal.shape[1] - 2)
+        w = alpha - k
+        rows = np.arange(len(self.angles)).reshape((-1,) + (1,) * np.ndim(px))
+        v = self.removal[rows, k] * (1.0 - w) + self.removal[rows, k + 1] * w
+        return v * smooth_positive(sin_a) * norm
+
+    def _g_minus(self, p):
+        i = np.clip(np.searchsorted(self.p_table, p) - 1, 0, self.p_table.size - 2)
+        lo, hi = self.p_table[i], self.p_table[i + 1]
+        w = np.clip((p - lo) / (hi - lo), 0.0, 1.0)
+        return self.g_minus[:, i] * (1.0 - w) + self.g_minus[:, i + 1] * w
+
+    def rate(self, q, slopes):
+        if len(slopes) == 2:
+            back, fwd = slopes
+            g = self._g(back) - self._g_minus(back) + self._g_minus(fwd)
+            return (q * g).sum(axis=0)
+        bx, fx, by, fy = slopes
+        n = np.ndim(bx)
+        g = (self._g(0.5 * (bx + fx), 0.5 * (by + fy))
+             - 0.5 * self._col(self.bound_x_2d, n) * (fx - bx)
+             - 0.5 * self._col(self.bound_y, n) * (fy - by))
+        return (q * g).sum(axis=0)
+
+    def speed(self, q, dx, dy=None):
+        n = q.ndim - 1
+        if dy is None:
+            bound = self._col(self.bound_x, n) / dx
+        else:
+            bound = self._col(self.bound_x_2d, n) / dx + self._col(self.bound_y, n) / dy
+        return float((q * bound).sum(axis=0).max())
 
 
 def _shadow(grid, h, angle_deg, section):

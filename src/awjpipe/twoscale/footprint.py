@@ -1,5 +1,7 @@
-"""The jet's footprint for the process scale, from the grain arrivals of an AWJ run
-(`awjpipe.scenes.arrivals`; docs/two-scale.md, "Footprint").
+"""The jet's footprint for the process scale: where, how fast and at what incidence
+the grains strike, from grains tracked through the jet's water flow or from the grain
+arrivals of an AWJ run (`awjpipe.scenes.arrivals`; docs/footprint.md, docs/two-scale.md,
+"Footprint").
 
 - Where: each arrival's signed distance from the jet axis in the plane of the jet,
   r = x sin T - z cos T (positive toward +x, where the jet comes from). The flux
@@ -15,14 +17,19 @@
   ratio of SPH particles): `number`, the abrasive's share of the jet's volume (each
   SPH particle has the same volume), or `mass`, its share of the jet's mass flow.
 
-Which footprint the process scale uses is `process.footprint.source`: `nozzle`
-(default), ballistic grains from a uniform disc of the nozzle's diameter D (sigma =
-D / 4, the disc's radial second moment) at the jet's speed and angle, or `sph`, the
-arrivals' (the nozzle's when a run has fewer than `min_arrivals`, as a run too short
-for grains to reach the surface). Both are stored; docs/two-scale.md gives why the
-default is the nozzle's: a 25 um grain crosses the stagnation zone ballistically
-(Stokes number in the hundreds), while an SPH grain of one particle is carried with
-the water, and a run books 8-10 arrivals.
+Which footprint the process scale uses is `process.footprint.source`:
+- `tracked` (default): grains tracked from the nozzle through the jet's time-averaged
+  SPH water flow (`awjpipe.twoscale.tracking`), each strike booked with its position,
+  velocity and incidence; `strike_classes` groups them by direction for the surface
+  evolution. The water steers the grains: a 25 um alumina grain at 300 m/s of slip
+  has Re_p = rho_w |u - v| d / mu = 7 500, in Newton's regime (C_d = 0.44), so its
+  response time 4 rho_p d / (3 rho_w C_d |u - v|) is about 1 us against the
+  stagnation zone's D / U = 0.7 us: a Stokes number of order 1, not hundreds;
+- `nozzle`: ballistic grains from a uniform disc of the nozzle's diameter D (sigma =
+  D / 4, the disc's in-plane second moment) at the jet's speed and angle;
+- `sph`: the AWJ run's arrivals (the nozzle's when a run has fewer than
+  `min_arrivals`). An SPH grain of one particle moves like the water, and a run
+  books 8-10 arrivals.
 """
 
 import math
@@ -78,12 +85,92 @@ def footprint(r, speed, delta, jet_speed, nozzle_diameter, min_arrivals):
             "speeds": np.asarray(speed, float), "deltas": np.asarray(delta, float)}
 
 
-def effective_removal(law, speeds, deltas, alpha_step=0.05):
+def effective_removal(law, speeds, deltas, alpha_step=0.05, weights=None):
     """(alpha grid [deg], V_eff [law's unit]): the law averaged over the samples of
     impact speed and angle deviation (an angle past 90 deg folds back: a grain tilted
-    past the normal strikes as steeply as one tilted short of it)."""
+    past the normal strikes as steeply as one tilted short of it); with `weights`, the
+    mean of law x weight (a grain's volume, for removal in m^3)."""
     alpha = np.arange(0.0, 90.0 + 0.5 * alpha_step, alpha_step)
     local = alpha[:, None] + np.asarray(deltas, float)[None, :]
     local = np.clip(90.0 - np.abs(90.0 - local), 0.0, 90.0)
     speed = np.broadcast_to(np.asarray(speeds, float)[None, :], local.shape)
-    return alpha, law(local, speed).mean(axis=1)
+    values = law(local, speed)
+    if weights is not None:
+        values = values * np.asarray(weights, float)[None, :]
+    return alpha, values.mean(axis=1)
+
+
+def strike_directions(vx, vz):
+    """Each strike's direction of travel as a jet angle [deg]: 90 straight down, below
+    90 arriving from +x (moving toward -x), above 90 from -x."""
+    return np.degrees(np.arctan2(-np.asarray(vz, float), -np.asarray(vx, float)))
+
+
+def across(x, z, angle_deg):
+    """Signed distance [m] of points from the line through the origin along a jet
+    angle, toward +x on the surface (the r of `Jet.flux`)."""
+    a = math.radians(angle_deg)
+    return np.asarray(x, float) * math.sin(a) - np.asarray(z, float) * math.cos(a)
+
+
+def silverman_bandwidth(r):
+    """Silverman's rule of thumb for a Gaussian kernel [units of r]:
+    0.9 min(sigma, IQR / 1.34) n^(-1/5) (Silverman, *Density Estimation*, 1986, eq. 3.31)."""
+    r = np.asarray(r, float)
+    q75, q25 = np.percentile(r, [75, 25])
+    return 0.9 * min(float(np.std(r, ddof=1)), (q75 - q25) / 1.34) * r.size ** -0.2
+
+
+def strike_classes(x, z, vx, vz, volume, grains, angle_deg, width_deg, bandwidth,
+                   max_samples=500):
+    """The tracked strikes grouped by direction, in bins `width_deg` wide centred on
+    the jet's angle. Per class: its angle [deg] (the bin's centre), `share` (strikes
+    per grain injected), `profile`: the density [1/m] of its strikes' distance r from
+    the class's line through the origin, a histogram smoothed by a Gaussian kernel of
+    `bandwidth` [m] on one grid for every class (r [m], density), so that classes whose
+    strikes lie side by side add up to the strikes' own distribution; the samples the
+    removal is averaged over (speed [m/s], direction less the class's angle [deg],
+    grain volume [m^3]; at most max_samples, evenly through the class)."""
+    theta = strike_directions(vx, vz)
+    speed = np.hypot(vx, vz)
+    index = np.round((theta - angle_deg) / width_deg).astype(np.int64)
+    step = bandwidth / 4.0
+    centres = angle_deg + np.unique(index) * width_deg
+    reach = max(float(np.abs(across(x, z, c)).max()) for c in centres) + 5.0 * bandwidth
+    edges = np.arange(-reach, reach + step, step)
+    grid = 0.5 * (edges[1:] + edges[:-1])
+    offsets = np.arange(-4.0 * bandwidth, 4.0 * bandwidth + 0.5 * step, step)
+    kernel = np.exp(-0.5 * (offsets / bandwidth) ** 2)
+    kernel /= kernel.sum()
+    out = []
+    for k, centre in zip(np.unique(index), centres):
+        sel = np.flatnonzero(index == k)
+        r = across(x[sel], z[sel], centre)
+        counts = np.convolve(np.histogram(r, edges)[0], kernel, mode="same")
+        pick = sel[np.linspace(0, sel.size - 1, min(sel.size, max_samples)).round().astype(int)]
+        out.append({"angle_deg": float(centre), "share": sel.size / grains,
+                    "profile": (grid, counts / (sel.size * step)),
+                    "r0_m": float(np.mean(r)),
+                    "sigma_m": float(np.std(r, ddof=1)) if sel.size > 1 else 0.0,
+                    "speeds": speed[pick], "deltas": theta[pick] - centre,
+                    "volumes": np.asarray(volume, float)[pick], "strikes": int(sel.size)})
+    return out
+
+
+def two_sample_ks(a, b):
+    """(D, p): the two-sample Kolmogorov-Smirnov statistic (the largest gap between the
+    empirical distributions) and its asymptotic p-value, Q(sqrt(n_e) D) with the
+    effective size n_e = n m / (n + m) and Stephens' correction (Press et al.,
+    Numerical Recipes, 3rd ed., sec. 14.3.3); NaN for an empty sample."""
+    a, b = np.sort(np.asarray(a, float)), np.sort(np.asarray(b, float))
+    if a.size == 0 or b.size == 0:
+        return math.nan, math.nan
+    values = np.concatenate([a, b])
+    gap = float(np.max(np.abs(np.searchsorted(a, values, side="right") / a.size
+                              - np.searchsorted(b, values, side="right") / b.size)))
+    n = a.size * b.size / (a.size + b.size)
+    lam = (math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * gap
+    if lam < 1e-3:
+        return gap, 1.0
+    p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
+    return gap, float(min(max(p, 0.0), 1.0))

@@ -62,6 +62,7 @@ def table_stage(points, run_paths, settings, out_path):
     seeds = sorted({p["seed"] for p in points if p["role"] == "library"})
     v_ref = float(settings["reference_speed"])
     ratio = np.full((len(CRITERIA), len(angles), len(speeds), len(seeds)), np.nan)
+    rebound = np.full((2, len(angles), len(speeds), len(seeds)), np.nan)
     cost = {"wall_time_s": 0.0, "steps": 0}
     size_rows, sequences = [], {}
     grain = None
@@ -74,6 +75,9 @@ def table_stage(points, run_paths, settings, out_path):
                    seeds.index(point["seed"]))
             for c, name in enumerate(CRITERIA):
                 ratio[(c, *idx)] = run["removal_ratio"][name]
+            if "restitution" in run:
+                rebound[(0, *idx)] = run["restitution"]["normal"]
+                rebound[(1, *idx)] = run["restitution"]["tangential"]
         elif point["role"] == "size":
             size_rows.append((point["grain_diameter_m"], point["angle_deg"], point["seed"],
                               run["removal_ratio"][criterion]))
@@ -107,6 +111,9 @@ def table_stage(points, run_paths, settings, out_path):
                                ratio.std(axis=-1, ddof=1) if len(seeds) > 1
                                else np.zeros(ratio.shape[:-1]),
                                {"units": "1", "long_name": "standard deviation over seeds"})
+    for k, (name, what) in enumerate((("normal", "-v_n' / v_n"), ("tangential", "v_t' / v_t"))):
+        ds[f"restitution_{name}"] = (("angle", "speed", "seed"), rebound[k], {
+            "units": "1", "long_name": f"{name} restitution {what} of the first strike"})
     ds["steady_state_factor"] = ("angle", factor, {"units": "1", "long_name":
                                  "steady / first impact removal (1 where they agree)"})
     ds["law_values"] = (("angle", "speed"), means, {"units": "1", "long_name":
@@ -202,6 +209,23 @@ def _size_dataset(rows, default_d, angles, default_ratio):
                              "removal ratio at the reference speed, mean over seeds"})
     ds["size_ratio_std"] = (("size", "size_angle"), std, {"units": "1"})
     return ds
+
+
+def restitution_table(table):
+    """(angles [deg], e_n, e_t): an impact_table.nc's restitution, mean over speeds and
+    seeds at each angle; e_t at normal incidence (undefined there) is the next angle's."""
+    with xr.open_dataset(table, engine="h5netcdf") as ds:
+        if "restitution_normal" not in ds:
+            raise InputError(f"{table}: has no restitution (made by an older awjpipe; rerun "
+                             "the impact library)")
+        angles = ds["angle"].values.astype(float)
+        e_n = np.nanmean(ds["restitution_normal"].values, axis=(1, 2))
+        e_t = ds["restitution_tangential"].values
+        e_t = np.array([np.nanmean(e_t[i]) if np.isfinite(e_t[i]).any() else np.nan
+                        for i in range(len(angles))])
+    defined = np.isfinite(e_t)
+    e_t = np.interp(angles, angles[defined], e_t[defined]) if defined.any() else np.ones_like(e_t)
+    return angles, e_n, e_t
 
 
 def removal_law(table):

@@ -63,15 +63,15 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
     dx = number(fidelity, "process_dx", "fidelity", low=0, low_open=True)
     grid = section_grid(st, dx)
     t0 = time.perf_counter()
-    heights, diag = evolve(grid, model.jet, model.hamiltonian, eta, times, cfl=st["cfl"],
+    heights, diag = evolve(grid, model.classes, eta, times, cfl=st["cfl"],
                            shadowing=st["shadowing"])
     wall_section = time.perf_counter() - t0
     surface = None
     if st["surface_3d"]:
         dx3 = number(fidelity, "process_dx_3d", "fidelity", low=0, low_open=True)
-        grid3 = surface_grid(grid.x, heights[-1], model.jet.sigma, dx3)
+        grid3 = surface_grid(grid.x, heights[-1], model.sigma, dx3)
         t0 = time.perf_counter()
-        surface, diag3 = evolve(grid3, model.jet, model.hamiltonian, eta, times,
+        surface, diag3 = evolve(grid3, model.classes, eta, times,
                                 cfl=st["cfl"], shadowing=st["shadowing"])
         wall_3d = time.perf_counter() - t0
     x = grid.x
@@ -119,8 +119,9 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
         depth_threshold_m=an["threshold"], length_factor=1.0,
         speed_m_s=float(fp.attrs["speed_m_s"]),
         nozzle_diameter_m=float(fp.attrs["nozzle_diameter_m"]),
-        simulated_duration_s=float(times[-1]), eta=eta, grain_rate_per_s=model.jet.rate,
-        sigma_m=model.jet.sigma, offset_m=model.jet.offset, footprint_source=fp.attrs["source"],
+        simulated_duration_s=float(times[-1]), eta=eta, grain_rate_per_s=model.rate,
+        sigma_m=model.sigma, offset_m=model.offset, footprint_source=fp.attrs["source"],
+        footprint_classes=len(model.classes),
         sph_footprint=f"{fp.attrs['sph_source']}, sigma {fp.attrs['sph_sigma_m'] * 1e6:.1f} +- "
                       f"{fp.attrs['sph_sigma_se_m'] * 1e6:.1f} um, offset "
                       f"{fp.attrs['sph_r0_m'] * 1e6:.1f} um",

@@ -29,14 +29,17 @@ from awjpipe.config.checks import ConfigError, choice, integer, known_keys, numb
 from awjpipe.io.atomic import atomic_path, write_json
 from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
-from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, arrival_samples,
-                                        effective_removal, footprint, nozzle_footprint)
-from awjpipe.twoscale.library import removal_law
+from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, across, arrival_samples,
+                                        effective_removal, footprint, nozzle_footprint,
+                                        silverman_bandwidth, strike_classes, strike_directions,
+                                        two_sample_ks)
+from awjpipe.twoscale.library import removal_law, restitution_table
+from awjpipe.twoscale.tracking import DRAG_LAWS, STOP_REASONS, Flow, nozzle_grains, track
 
 MODEL = "two_scale"
-SOURCES = ("nozzle", "sph")
+SOURCES = ("nozzle", "sph", "tracked")
 DATUMS = ("crossing_depth", "max_depth")
-PROCESS_KEYS = {"footprint", "half_width", "cfl", "shadowing", "surface_3d",
+PROCESS_KEYS = {"footprint", "tracking", "sensitivity", "half_width", "cfl", "shadowing", "surface_3d",
                 "coating_thickness", "calibration"}
 
 
@@ -48,6 +51,7 @@ def process_settings(cfg):
         raise ConfigError(f"process.{unknown[0]}: unknown key; allowed: {sorted(PROCESS_KEYS)}")
     cal = dict(cfg.get("calibration") or {})
     out = {**footprint_settings(cfg.get("footprint")),
+           **({"tracking": tracking_settings(cfg["tracking"])} if "tracking" in cfg else {}),
            "half_width": number(cfg, "half_width", "process", low=0, low_open=True),
            "cfl": number(cfg, "cfl", "process", low=0, high=1, low_open=True),
            "shadowing": bool(cfg.get("shadowing", True)),
@@ -67,15 +71,122 @@ def process_settings(cfg):
 def footprint_settings(cfg):
     """Validated process.footprint settings."""
     fp = dict(cfg or {})
-    known_keys(fp, {"source", "reading", "min_arrivals"}, "process.footprint")
+    known_keys(fp, {"source", "reading", "min_arrivals", "class_width_deg"}, "process.footprint")
     return {"source": choice(fp, "source", "process.footprint", set(SOURCES)),
             "reading": choice(fp, "reading", "process.footprint", set(READINGS)),
-            "min_arrivals": integer(fp, "min_arrivals", "process.footprint", low=2)}
+            "min_arrivals": integer(fp, "min_arrivals", "process.footprint", low=2),
+            "class_width": number(fp, "class_width_deg", "process.footprint", low=0.1,
+                                  high=45.0)}
+
+
+TRACKING_KEYS = {"grains", "seed", "drag", "fluid_acceleration", "median_diameter_m",
+                 "geometric_sd", "divergence_deg", "source_diameter_m", "max_strikes",
+                 "cutoff_speed_m_s", "contact_radius", "water_viscosity_pa_s"}
+
+
+def tracking_settings(cfg):
+    """Validated process.tracking settings."""
+    tr = dict(cfg or {})
+    known_keys(tr, TRACKING_KEYS, "process.tracking")
+    pre = "process.tracking"
+    return {"grains": integer(tr, "grains", pre, low=2, high=10**7),
+            "seed": integer(tr, "seed", pre, low=0, high=2**63 - 1),
+            "drag": choice(tr, "drag", pre, set(DRAG_LAWS)),
+            "fluid_acceleration": bool(tr.get("fluid_acceleration", True)),
+            "median_d": number(tr, "median_diameter_m", pre, low=0, low_open=True),
+            "geometric_sd": number(tr, "geometric_sd", pre, low=1, high=3),
+            "divergence": number(tr, "divergence_deg", pre, low=0, high=60),
+            "source_d": (number(tr, "source_diameter_m", pre, low=0, low_open=True)
+                         if tr.get("source_diameter_m") is not None else None),
+            "max_strikes": integer(tr, "max_strikes", pre, low=1, high=100),
+            "cutoff": number(tr, "cutoff_speed_m_s", pre, low=0),
+            "contact": number(tr, "contact_radius", pre, low=0, high=1),
+            "mu": number(tr, "water_viscosity_pa_s", pre, low=0, low_open=True)}
+
+
+def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
+    """tracks.nc: grains from the nozzle tracked through one averaged flow
+    (`awjpipe.twoscale.tracking`), every strike with its position, velocity, incidence
+    and order, and how the first strikes' statistics move from half the grains to all."""
+    st = tracking_settings(tracking_cfg)
+    flow_ds = read_dataset(flow_path)
+    flow = Flow.from_dataset(flow_ds)
+    a = flow_ds.attrs
+    source_d = st["source_d"] or a["nozzle_diameter_m"]
+    start, diameters = nozzle_grains(
+        st["grains"], angle_deg=a["angle_deg"], speed=a["speed_m_s"], diameter=source_d,
+        standoff=a["standoff_m"], median_d=st["median_d"], geometric_sd=st["geometric_sd"],
+        divergence_deg=st["divergence"], seed=st["seed"])
+    angles, e_n, e_t = restitution_table(table)
+    surface = (flow_ds["surface_x"].values, flow_ds["surface_h"].values)
+    t0 = time.perf_counter()
+    result = track(flow, start, diameters, rho_p=abrasive_density,
+                   rho_w=a["water_density_kg_m3"], mu=st["mu"], drag=st["drag"],
+                   fluid_acceleration=st["fluid_acceleration"], surface=surface,
+                   contact_radius=st["contact"], restitution=(angles, e_n, e_t),
+                   max_strikes=st["max_strikes"], cutoff_speed=st["cutoff"])
+    wall = time.perf_counter() - t0
+    grain, order = np.nonzero(np.isfinite(result["t"]))
+    ds = xr.Dataset(coords={"strike": ("strike", np.arange(grain.size)),
+                            "grain": ("grain", np.arange(st["grains"]))})
+    for key, unit, name in (("x", "m", "contact point x"), ("z", "m", "contact point height"),
+                            ("vx", "m/s", "velocity before the strike, x"),
+                            ("vz", "m/s", "velocity before the strike, z"),
+                            ("alpha", "deg", "incidence from the local surface"),
+                            ("t", "s", "time since leaving the nozzle")):
+        ds[key] = ("strike", result[key][grain, order], {"units": unit, "long_name": name})
+    ds["order"] = ("strike", order + 1, {"units": "1", "long_name": "the grain's n-th strike"})
+    ds["strike_grain"] = ("strike", grain, {"units": "1", "long_name": "grain index"})
+    ds["diameter"] = ("grain", diameters, {"units": "m", "long_name": "grain diameter"})
+    ds["start"] = (("grain", "state"), start, {"units": "m, m, m/s, m/s",
+                                               "long_name": "x, z, vx, vz at the nozzle"})
+    ds["stop_reason"] = ("grain", result["reason"], {"units": "1", "long_name":
+                         "index of " + ", ".join(STOP_REASONS)})
+    stats = convergence(result, a["angle_deg"])
+    ds.attrs.update(code_version=__version__, angle_deg=a["angle_deg"], speed_m_s=a["speed_m_s"],
+                    nozzle_diameter_m=a["nozzle_diameter_m"], source_diameter_m=source_d,
+                    flow=str(flow_path), flow_dx_m=a["dx_m"], grains=st["grains"],
+                    drag=st["drag"], fluid_acceleration=int(st["fluid_acceleration"]),
+                    median_diameter_m=st["median_d"], geometric_sd=st["geometric_sd"],
+                    divergence_deg=st["divergence"], max_strikes=st["max_strikes"],
+                    cutoff_speed_m_s=st["cutoff"], contact_radius=st["contact"],
+                    water_viscosity_pa_s=st["mu"], abrasive_density_kg_m3=abrasive_density,
+                    mean_grain_volume_m3=float(np.mean(math.pi * diameters**3 / 6.0)),
+                    wall_time_s=wall, restitution_angles=json.dumps(angles.tolist()),
+                    restitution_normal=json.dumps(e_n.tolist()),
+                    restitution_tangential=json.dumps(e_t.tolist()),
+                    stop_counts=json.dumps(dict(zip(STOP_REASONS, np.bincount(
+                        result["reason"], minlength=len(STOP_REASONS)).tolist()))),
+                    **{f"convergence_{k}": v for k, v in stats.items()})
+    with atomic_path(out_path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
+    return ds
+
+
+def convergence(result, angle_deg):
+    """The first strikes' spread across the jet (sigma [m]), mean incidence [deg] and
+    mean speed [m/s] of the first half of the grains and of all, and the largest
+    relative change between them."""
+    first = np.isfinite(result["t"][:, 0])
+    out = {}
+    for name, n in (("half", first.size // 2), ("all", first.size)):
+        sel = first[:n]
+        r = across(result["x"][:n, 0][sel], result["z"][:n, 0][sel], angle_deg)
+        out[f"sigma_{name}_m"] = float(np.std(r, ddof=1)) if sel.sum() > 1 else math.nan
+        out[f"incidence_{name}_deg"] = float(np.mean(result["alpha"][:n, 0][sel]))
+        out[f"speed_{name}_m_s"] = float(np.mean(np.hypot(result["vx"][:n, 0][sel],
+                                                          result["vz"][:n, 0][sel])))
+        out[f"first_strikes_{name}"] = int(sel.sum())
+    out["max_change"] = max(abs(out[f"{k}_half{u}"] / out[f"{k}_all{u}"] - 1.0)
+                            for k, u in (("sigma", "_m"), ("incidence", "_deg"),
+                                         ("speed", "_m_s")))
+    return out
 
 
 
-def footprint_stage(run_dir, footprint_cfg, out_path):
-    """footprint.nc of one AWJ run directory (footprint_cfg: process.footprint)."""
+def footprint_stage(run_dir, footprint_cfg, out_path, tracks=None):
+    """footprint.nc of one AWJ run directory (footprint_cfg: process.footprint; with
+    source `tracked`, the tracks.nc of the run's angle gives the strikes)."""
     st = footprint_settings(footprint_cfg)
     run_dir = Path(run_dir)
     for name in ("run.json", "config.yaml"):
@@ -91,6 +202,16 @@ def footprint_stage(run_dir, footprint_cfg, out_path):
                     st["min_arrivals"])
     fp = sph if st["source"] == "sph" else nozzle_footprint(run["speed_m_s"],
                                                             run["nozzle_diameter_m"], "")
+    if st["source"] == "tracked":
+        if tracks is None:
+            raise InputError("process.footprint.source tracked: needs the tracks of the run's "
+                             "angle")
+        strikes = read_dataset(tracks)
+        if abs(strikes.attrs["angle_deg"] - run["angle_deg"]) > 1e-9:
+            raise InputError(f"{tracks}: tracks at {strikes.attrs['angle_deg']} deg, the run is "
+                             f"at {run['angle_deg']} deg")
+        fp = tracked_footprint(strikes)
+        fp.update(against_arrivals(fp, r, speed, delta, run["angle_deg"]))
     flows = {reading: abrasive_mass_flow(run["concentration"], reading, run["speed_m_s"],
                                          run["nozzle_diameter_m"], mats["abrasive"]["density"],
                                          mats["water"]["density"]) for reading in READINGS}
@@ -116,31 +237,106 @@ def footprint_stage(run_dir, footprint_cfg, out_path):
                     **{f"abrasive_mass_flow_{k}_kg_s": v for k, v in flows.items()},
                     reading=st["reading"], simulated_duration_s=run["simulated_duration_s"],
                     sph_dx_m=run["dx_m"])
+    if "strikes" in fp:
+        for key, values in fp["strikes"].items():
+            ds[f"strike_{key}"] = ("strike", values, STRIKE_VARIABLES[key])
+        ds.attrs.update({k: v for k, v in fp.items() if k.startswith(("tracked_", "ks_"))})
     with atomic_path(out_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
     return ds
 
 
+STRIKE_VARIABLES = {"x": {"units": "m", "long_name": "contact point x"},
+                    "z": {"units": "m", "long_name": "contact point height"},
+                    "vx": {"units": "m/s", "long_name": "velocity before the strike, x"},
+                    "vz": {"units": "m/s", "long_name": "velocity before the strike, z"},
+                    "volume": {"units": "m^3", "long_name": "the striking grain's volume"},
+                    "order": {"units": "1", "long_name": "the grain's n-th strike"}}
+
+
+def tracked_footprint(strikes):
+    """The footprint of a tracks.nc: its strikes (the process scale groups them into
+    classes by direction) and the first strikes' spread across the jet, which sets the
+    flux's width across the section's plane (a round jet's)."""
+    a = strikes.attrs
+    volume = math.pi * strikes["diameter"].values ** 3 / 6.0
+    first = strikes["order"].values == 1
+    r = across(strikes["x"].values[first], strikes["z"].values[first], a["angle_deg"])
+    sigma = float(np.std(r, ddof=1))
+    return {"source": f"tracked ({a['grains']} grains, {a['drag']} drag)",
+            "r0_m": float(np.mean(r)), "sigma_m": sigma,
+            "sigma_se_m": sigma / math.sqrt(2.0 * first.sum()),
+            "speeds": np.hypot(strikes["vx"].values[first], strikes["vz"].values[first]),
+            "deltas": strike_directions(strikes["vx"].values[first],
+                                        strikes["vz"].values[first]) - a["angle_deg"],
+            "strikes": {"x": strikes["x"].values, "z": strikes["z"].values,
+                        "vx": strikes["vx"].values, "vz": strikes["vz"].values,
+                        "volume": volume[strikes["strike_grain"].values],
+                        "order": strikes["order"].values},
+            "tracked_grains": int(a["grains"]),
+            "tracked_mean_grain_volume_m3": float(a["mean_grain_volume_m3"]),
+            "tracked_max_change": float(a["convergence_max_change"]),
+            "tracked_flow": str(a["flow"])}
+
+
+def against_arrivals(fp, r, speed, delta, angle_deg):
+    """The tracked first strikes against the AWJ run's booked arrivals: two-sample
+    Kolmogorov-Smirnov statistic and p-value of the distance from the jet's axis, the
+    speed and the incidence on the flat surface (the arrivals' impact angle)."""
+    first = fp["strikes"]["order"] == 1
+    x, z = fp["strikes"]["x"][first], fp["strikes"]["z"][first]
+    tracked = {"r": across(x, z, angle_deg), "speed": fp["speeds"],
+               "incidence": 90.0 - np.abs(90.0 - (fp["deltas"] + angle_deg))}
+    booked = {"r": r, "speed": speed, "incidence": np.asarray(delta) + angle_deg}
+    out = {"ks_arrivals": len(r)}
+    for key in tracked:
+        out[f"ks_{key}_statistic"], out[f"ks_{key}_p"] = two_sample_ks(tracked[key], booked[key])
+    return out
+
+
 @dataclass
 class Process:
-    """What one evolution needs: the jet, its Hamiltonian and the grid."""
-    jet: Jet
-    hamiltonian: Hamiltonian
-    grain_volume: float
+    """What one evolution needs: the grain classes (Jet, Hamiltonian), the grain rate
+    [1/s] and the footprint's width and offset [m] (for the 3D surface's cells)."""
+    classes: list
+    angle_deg: float
+    rate: float
+    sigma: float
+    offset: float
     mass_flow: float
     coating_density: float
 
 
 def process_model(fp, table, st):
-    """Process (grain flux, removal per grain in m^3, ...) of one footprint dataset."""
+    """Process (grain flux, removal per grain in m^3, ...) of one footprint dataset: one
+    class along the jet (nozzle, sph), or the tracked strikes' classes by direction."""
     law, diameter = removal_law(table)
-    grain_volume = math.pi * diameter**3 / 6.0
-    alpha, ratio = effective_removal(law, fp["sample_speed"].values, fp["sample_delta"].values)
-    removal = _Interpolated(alpha, ratio * grain_volume)
     mass_flow = fp.attrs[f"abrasive_mass_flow_{st['reading']}_kg_s"]
-    grain_mass = fp.attrs["abrasive_density_kg_m3"] * grain_volume
-    jet = Jet(fp.attrs["angle_deg"], mass_flow / grain_mass, fp.attrs["sigma_m"], fp.attrs["r0_m"])
-    return Process(jet, Hamiltonian(removal, fp.attrs["angle_deg"]), grain_volume, mass_flow,
+    rho_p = fp.attrs["abrasive_density_kg_m3"]
+    if "strike_x" not in fp:
+        grain_volume = math.pi * diameter**3 / 6.0
+        alpha, ratio = effective_removal(law, fp["sample_speed"].values,
+                                         fp["sample_delta"].values)
+        removal = _Interpolated(alpha, ratio * grain_volume)
+        jet = Jet(fp.attrs["angle_deg"], mass_flow / (rho_p * grain_volume), fp.attrs["sigma_m"],
+                  fp.attrs["r0_m"])
+        return Process([(jet, Hamiltonian(removal, fp.attrs["angle_deg"]))], jet.angle_deg,
+                       jet.rate, jet.sigma, jet.offset, mass_flow,
+                       fp.attrs["coating_density_kg_m3"])
+    rate = mass_flow / (rho_p * fp.attrs["tracked_mean_grain_volume_m3"])
+    sigma_y = fp.attrs["sigma_m"]
+    x, z = fp["strike_x"].values, fp["strike_z"].values
+    first = fp["strike_order"].values == 1
+    bandwidth = silverman_bandwidth(across(x[first], z[first], fp.attrs["angle_deg"]))
+    classes = []
+    for c in strike_classes(x, z, fp["strike_vx"].values, fp["strike_vz"].values,
+                            fp["strike_volume"].values, fp.attrs["tracked_grains"],
+                            fp.attrs["angle_deg"], st["class_width"], bandwidth):
+        alpha, removal = effective_removal(law, c["speeds"], c["deltas"], weights=c["volumes"])
+        jet = Jet(c["angle_deg"], rate * c["share"], c["sigma_m"], sigma_y=sigma_y,
+                  profile=c["profile"])
+        classes.append((jet, Hamiltonian(_Interpolated(alpha, removal), c["angle_deg"])))
+    return Process(classes, fp.attrs["angle_deg"], rate, sigma_y, fp.attrs["r0_m"], mass_flow,
                    fp.attrs["coating_density_kg_m3"])
 
 
@@ -169,11 +365,11 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
 
     @functools.cache   # the solver's last eta is measured again for its crossings
     def measure(eta):
-        depths = [-evolve(grid, m.jet, m.hamiltonian, eta, [t], cfl=st["cfl"],
+        depths = [-evolve(grid, m.classes, eta, [t], cfl=st["cfl"],
                           shadowing=st["shadowing"])[0][0] for m in models]
         depths = [np.maximum(d, 0.0) for d in depths]
         if st["datum"] == "max_depth":
-            angles = [m.jet.angle_deg for m in models]
+            angles = [m.angle_deg for m in models]
             if st["datum_angle"] not in angles:
                 raise ConfigError(f"process.calibration.angle_deg: allowed one of the case's "
                                   f"angles {angles}, got {st['datum_angle']}")
