@@ -27,7 +27,8 @@ def test_strikes_fall_into_direction_classes_whose_profiles_add_up_to_the_strike
         a = math.radians(angle)
         offsets = rng.normal(0.0, 10e-6, n)
         x = x0 + offsets / math.sin(a)                    # on z = 0
-        rows.append((x, np.zeros(n), np.full(n, -300 * math.cos(a)), np.full(n, -300 * math.sin(a))))
+        rows.append((x, np.zeros(n), np.full(n, -300 * math.cos(a)),
+                     np.full(n, -300 * math.sin(a))))
     x, z, vx, vz = (np.concatenate(c) for c in zip(*rows))
     volume = np.where(np.arange(100) < 60, 1.0, 2.0)
     classes = strike_classes(x, z, vx, vz, volume, 100, 90.0, 5.0, bandwidth=4e-6)

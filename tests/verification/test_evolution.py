@@ -210,6 +210,17 @@ def test_classes_along_one_direction_add_up_to_one_jet():
     np.testing.assert_allclose(two, one, rtol=1e-6, atol=1e-12)
 
 
+def test_classes_along_one_direction_add_up_to_one_jet_on_the_3d_surface():
+    """The stacked 2D scheme (one pass over classes and cells) against one class."""
+    law = Hamiltonian(brittle(v90=1.0), 60.0)
+    axis = np.linspace(-4.0, 4.0, 33)
+    grid = Grid(axis, axis)
+    one, _ = evolve(grid, [(Jet(60.0, 3.0, 1.0), law)], 1.0, [2.0])
+    two, _ = evolve(grid, [(Jet(60.0, 1.0, 1.0), law), (Jet(60.0, 2.0, 1.0), law)], 1.0, [2.0])
+    assert one.min() < -0.1
+    np.testing.assert_allclose(two, one, rtol=1e-6, atol=1e-12)
+
+
 def test_mirrored_classes_cut_a_mirrored_pit():
     """Classes at 60 and 120 deg (the second arriving from -x) of equal rate cut a pit
     symmetric about x = 0; one class alone cuts the mirror image of the other."""

@@ -15,9 +15,9 @@ water-solid numerics are the AWJ runs' (`sph=corrected_frictionless`), so the wa
 slides over the coating as it does there.
 
 The spacing and the simulated duration are the fidelity's (`flow_dx`,
-`flow_duration`). From `average_from` x the duration on, every `sample_every` steps, each water particle
-adds its velocity and pressure to the averaging cell (`cell` spacings square) it lies
-in. The stored field is the water's mean in each cell (u, w [m/s], p [Pa]) and the
+`flow_duration`). From `average_from` x the duration on, every `sample_every` steps,
+each water particle adds its velocity and pressure to the averaging cell (`cell`
+spacings square) it lies in. The stored field is the water's mean in each cell (u, w [m/s], p [Pa]) and the
 time fraction of the cell that water fills, `water_fraction` = particles sampled x
 dx^2 / (cell area x samples), 1 in a cell that is always full at the reference
 density. The window's two halves are kept apart, so `steadiness` can say how much

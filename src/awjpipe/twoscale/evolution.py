@@ -31,6 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from awjpipe.jit import njit
+
 SMOOTH_SIN = math.sin(math.radians(1.0))
 TABLE_ANGLE_DEG = 89.95   # slopes are tabulated up to tan of this; steeper is an overhang
 
@@ -259,13 +261,16 @@ class ClassStack:
         return np.stack([_shadow(grid, h, a, section) for a in self.angles])
 
     def _g(self, px, py=0.0):
+        """G of every class at the slopes (px, py), stacked along a first axis."""
+        n = np.ndim(px)
         norm = np.sqrt(1.0 + px * px + py * py)
-        sin_a = (self._col(self.s, np.ndim(px)) - self._col(self.c, np.ndim(px)) * px) / norm
-        alpha = np.degrees(np.arcsin(np.clip(sin_a, 0.0, 1.0))) / self.ALPHA_STEP
+        sin_a = (self._col(self.s, n) - self._col(self.c, n) * px) / norm
+        alpha = np.arcsin(np.clip(sin_a, 0.0, 1.0)) * (180.0 / math.pi / self.ALPHA_STEP)
         k = np.minimum(alpha.astype(np.int64), self.removal.shape[1] - 2)
         w = alpha - k
-        rows = np.arange(len(self.angles)).reshape((-1,) + (1,) * np.ndim(px))
-        v = self.removal[rows, k] * (1.0 - w) + self.removal[rows, k + 1] * w
+        k += self._col(np.arange(len(self.angles)) * self.removal.shape[1], n)
+        v0 = np.take(self.removal, k)
+        v = v0 + w * (np.take(self.removal, k + 1) - v0)
         return v * smooth_positive(sin_a) * norm
 
     def _g_minus(self, p):
@@ -280,11 +285,9 @@ class ClassStack:
             g = self._g(back) - self._g_minus(back) + self._g_minus(fwd)
             return (q * g).sum(axis=0)
         bx, fx, by, fy = slopes
-        n = np.ndim(bx)
-        g = (self._g(0.5 * (bx + fx), 0.5 * (by + fy))
-             - 0.5 * self._col(self.bound_x_2d, n) * (fx - bx)
-             - 0.5 * self._col(self.bound_y, n) * (fy - by))
-        return (q * g).sum(axis=0)
+        return _stacked_lax_friedrichs(q, 0.5 * (bx + fx), 0.5 * (by + fy), fx - bx, fy - by,
+                                       self.s, self.c, self.bound_x_2d, self.bound_y,
+                                       self.removal, self.ALPHA_STEP, SMOOTH_SIN)
 
     def speed(self, q, dx, dy=None):
         n = q.ndim - 1
@@ -293,6 +296,37 @@ class ClassStack:
         else:
             bound = self._col(self.bound_x_2d, n) / dx + self._col(self.bound_y, n) / dy
         return float((q * bound).sum(axis=0).max())
+
+
+@njit
+def _stacked_lax_friedrichs(q, px, py, dpx, dpy, s, c, bound_x, bound_y, removal, alpha_step,
+                            eps):
+    """Sum over the classes of q G_LF on the 2D surface in one pass, skipping the cells
+    a class's flux does not reach (a tracked class's flux lies in a strip): G_LF =
+    G(px, py) - bound_x dpx / 2 - bound_y dpy / 2 at the central slopes (px, py), with
+    G = V(alpha) smooth_positive(sin alpha) |(1, p)| as `Hamiltonian` and V linear
+    between the table's points (alpha_step apart)."""
+    n_class, nx, ny = q.shape
+    out = np.zeros((nx, ny))
+    last = removal.shape[1] - 2
+    to_index = 180.0 / math.pi / alpha_step
+    for k in range(n_class):
+        for i in range(nx):
+            for j in range(ny):
+                flux = q[k, i, j]
+                if flux == 0.0:
+                    continue
+                norm = math.sqrt(1.0 + px[i, j] ** 2 + py[i, j] ** 2)
+                sin_a = (s[k] - c[k] * px[i, j]) / norm
+                g = 0.0
+                if sin_a > 0.0:
+                    a = math.asin(min(sin_a, 1.0)) * to_index
+                    m = min(int(a), last)
+                    v = removal[k, m] + (a - m) * (removal[k, m + 1] - removal[k, m])
+                    ramp = sin_a if sin_a >= eps else sin_a * sin_a * (2.0 * eps - sin_a) / (eps * eps)
+                    g = v * ramp * norm
+                out[i, j] += flux * (g - 0.5 * bound_x[k] * dpx[i, j] - 0.5 * bound_y[k] * dpy[i, j])
+    return out
 
 
 def _shadow(grid, h, angle_deg, section):

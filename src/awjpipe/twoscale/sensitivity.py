@@ -80,11 +80,14 @@ def variant_stage(name, overrides, process_cfg, fidelity, analysis_cfg, table, f
                     analysis_cfg, calibration)
     scaled = {}
     for case in CASES:
+        # only case B's eroded mass is read (the rate against angle): the others' 3D
+        # surfaces are left out
+        settings = process if case == "B" else {**process, "surface_3d": False}
         profiles = []
         for r in case_runs[case]:
             run = Path(r).name
             path = out / "cases" / case / "runs" / run / "profiles.nc"
-            evolve_stage(footprints[run], table, calibration, process, fidelity, analysis_cfg,
+            evolve_stage(footprints[run], table, calibration, settings, fidelity, analysis_cfg,
                          case, path, path.with_suffix(".csv"))
             profiles.append(path)
         scaled[case] = out / "cases" / case / "scaled.nc"

@@ -39,8 +39,8 @@ from awjpipe.twoscale.tracking import DRAG_LAWS, STOP_REASONS, Flow, nozzle_grai
 MODEL = "two_scale"
 SOURCES = ("nozzle", "sph", "tracked")
 DATUMS = ("crossing_depth", "max_depth")
-PROCESS_KEYS = {"footprint", "tracking", "sensitivity", "half_width", "cfl", "shadowing", "surface_3d",
-                "coating_thickness", "calibration"}
+PROCESS_KEYS = {"footprint", "tracking", "sensitivity", "half_width", "cfl", "shadowing",
+                "surface_3d", "coating_thickness", "calibration"}
 
 
 def process_settings(cfg):
