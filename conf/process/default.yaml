@@ -18,6 +18,8 @@ tracking:                  # source tracked: grains through the jet's averaged w
   median_diameter_m: 25.0e-6   # the impact library's grain (docs/two-scale.md, "Grain size")
   geometric_sd: 1.08       # log-normal sizes, the widest FEPA F220's band admits (>= 50 %
                            # within 0.94-1.06 of the median) scaled to this median
+  injection: gaussian      # across the nozzle: gaussian (sigma = D/4, the nozzle footprint's
+                           # round Gaussian jet) or disc (uniform over the nozzle, a hard edge)
   divergence_deg: 0.0      # full angle the grains spread at from the nozzle
   source_diameter_m: null  # where the grains leave from (null: the nozzle's diameter)
   max_strikes: 5           # strikes tracked per grain (first, rebounds)

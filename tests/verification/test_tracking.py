@@ -25,13 +25,16 @@ def test_drag_laws_meet_at_their_limits():
     assert 0.38 < 24.0 * drag_factor(3, 1e4) / 1e4 < 0.42
 
 
-def test_without_drag_the_grains_fly_straight_to_the_nozzle_footprint():
+@pytest.mark.parametrize("injection", ["gaussian", "disc"])
+def test_without_drag_the_grains_fly_straight_to_the_nozzle_footprint(injection):
     """Drag off: every strike lies on the grain's straight line, at the jet's speed and
-    angle; one direction class, at the jet's angle, whose spread is the nozzle disc's
-    (D / 4) within its sampling error."""
+    angle; one direction class, at the jet's angle, whose spread is the nozzle
+    footprint's D / 4 within its sampling error, and whose profile is the injection's:
+    the nozzle footprint's Gaussian, or the disc's semicircle marginal."""
     angle, speed, nozzle = 60.0, 300.0, 200e-6
     start, d = nozzle_grains(4000, angle_deg=angle, speed=speed, diameter=nozzle,
-                             standoff=400e-6, median_d=D, geometric_sd=1.0, seed=3)
+                             standoff=400e-6, median_d=D, geometric_sd=1.0, injection=injection,
+                             seed=3)
     flow = Flow.uniform(0.0, 0.0, (-1e-3, 1e-3), (-1e-4, 6e-4), 2e-5)
     out = track(flow, start, d, rho_p=RHO_P, rho_w=RHO_W, mu=MU, drag="none",
                 contact_radius=0.0)
@@ -40,8 +43,9 @@ def test_without_drag_the_grains_fly_straight_to_the_nozzle_footprint():
     np.testing.assert_allclose(out["vx"][:, 0], vx, rtol=1e-13)   # the strike's Hermite
     np.testing.assert_allclose(out["vz"][:, 0], vz, rtol=1e-13)   # velocity, to round-off
     np.testing.assert_allclose(out["alpha"][:, 0], angle, rtol=0, atol=1e-9)
+    bandwidth = 8e-6
     classes = strike_classes(out["x"][:, 0], out["z"][:, 0], out["vx"][:, 0], out["vz"][:, 0],
-                             np.full(4000, 1.0), 4000, angle, 5.0, bandwidth=8e-6)
+                             np.full(4000, 1.0), 4000, angle, 5.0, bandwidth=bandwidth)
     assert len(classes) == 1 and classes[0]["angle_deg"] == angle
     assert classes[0]["share"] == 1.0
     np.testing.assert_allclose(classes[0]["speeds"], speed, rtol=1e-13)
@@ -49,13 +53,16 @@ def test_without_drag_the_grains_fly_straight_to_the_nozzle_footprint():
     sigma = nozzle / 4.0
     assert abs(classes[0]["sigma_m"] - sigma) < 3.0 * sigma / math.sqrt(2 * 4000)
     assert abs(classes[0]["r0_m"]) < 3.0 * sigma / math.sqrt(4000)
-    # the profile is the disc's marginal, the semicircle 2 sqrt(R^2 - r^2) / (pi R^2)
     r, density = classes[0]["profile"]
     R = nozzle / 2.0
     inside = np.abs(r) < 0.7 * R
-    semicircle = 2.0 * np.sqrt(R * R - r[inside] ** 2) / (math.pi * R * R)
-    assert np.max(np.abs(density[inside] / semicircle - 1.0)) < 0.2    # 4000 grains' noise
-    assert np.all(density[np.abs(r) > R + 5 * 8e-6] == 0.0)
+    if injection == "gaussian":   # the kernel widens it: sigma^2 + bandwidth^2
+        s2 = sigma**2 + bandwidth**2
+        expected = np.exp(-0.5 * r[inside] ** 2 / s2) / math.sqrt(2.0 * math.pi * s2)
+    else:
+        expected = 2.0 * np.sqrt(R * R - r[inside] ** 2) / (math.pi * R * R)
+        assert np.all(density[np.abs(r) > R + 5 * bandwidth] == 0.0)   # the hard edge
+    assert np.max(np.abs(density[inside] / expected - 1.0)) < 0.2    # 4000 grains' noise
 
 
 def test_stokes_drag_relaxes_exponentially_in_a_uniform_stream():

@@ -163,10 +163,9 @@ def dry_flow(root, angle):
 
 def test_the_tracked_footprint_without_water_removes_as_the_nozzle_footprint(chain, tmp_path):
     """Grains through a dry flow fly straight from the nozzle: one class at the jet's
-    angle and speed with the nozzle's rate and removal law. Its flux across the jet is
-    the disc's own marginal where the nozzle footprint takes a Gaussian of the same
-    second moment, so the pits differ in shape, but while the surface is nearly flat
-    the volume removed is eta Ndot V t for both: to 1 % at 0.12 s."""
+    angle and speed with the nozzle's rate and removal law, and the nozzle footprint's
+    Gaussian across the jet (to the sampling and the kernel), so the pits agree: the
+    volume removed to 1 % at 0.12 s, and the depth to 3 %."""
     cfg = chain["cfg"]
     process = {**cfg["process"], "tracking": {**cfg["process"]["tracking"], "geometric_sd": 1.0,
                                               "median_diameter_m": GRAIN}}
@@ -174,7 +173,7 @@ def test_the_tracked_footprint_without_water_removes_as_the_nozzle_footprint(cha
     tracks = tmp_path / "tracks.nc"
     track_stage(dry_flow(tmp_path, 60.0), chain["table"], process["tracking"], tracks, 3420.0)
     assert read_dataset(tracks).attrs["convergence_max_change"] < 0.02
-    removed, models = {}, {}
+    removed, depth, models = {}, {}, {}
     fidelity = {**cfg["fidelity"], "process_dx_3d": 10e-6}
     for source in ("tracked", "nozzle"):
         fp = tmp_path / f"{source}.nc"
@@ -186,9 +185,11 @@ def test_the_tracked_footprint_without_water_removes_as_the_nozzle_footprint(cha
                           {**cfg["analysis"], "experiment_time_min": {"B": [0.002, 0.004]}}, "B",
                           out, out.with_suffix(".csv"))
         removed[source] = ds["eroded_mass_two_scale"].values
+        depth[source] = ds["max_depth_two_scale"].values
     (jet_t, ham_t), = models["tracked"].classes
     (jet_n, ham_n), = models["nozzle"].classes
     assert jet_t.angle_deg == jet_n.angle_deg and jet_t.rate == pytest.approx(jet_n.rate)
     np.testing.assert_allclose(ham_t.removal(np.array([30.0, 60.0, 90.0])),
                                ham_n.removal(np.array([30.0, 60.0, 90.0])), rtol=1e-12)
     assert removed["tracked"][0] == pytest.approx(removed["nozzle"][0], rel=0.01)
+    np.testing.assert_allclose(depth["tracked"], depth["nozzle"], rtol=0.03)

@@ -34,7 +34,8 @@ from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, across, ar
                                         silverman_bandwidth, strike_classes, strike_directions,
                                         two_sample_ks)
 from awjpipe.twoscale.library import removal_law, restitution_table
-from awjpipe.twoscale.tracking import DRAG_LAWS, STOP_REASONS, Flow, nozzle_grains, track
+from awjpipe.twoscale.tracking import (DRAG_LAWS, INJECTIONS, STOP_REASONS, Flow, nozzle_grains,
+                                      track)
 
 MODEL = "two_scale"
 SOURCES = ("nozzle", "sph", "tracked")
@@ -80,8 +81,8 @@ def footprint_settings(cfg):
 
 
 TRACKING_KEYS = {"grains", "seed", "drag", "fluid_acceleration", "median_diameter_m",
-                 "geometric_sd", "divergence_deg", "source_diameter_m", "max_strikes",
-                 "cutoff_speed_m_s", "contact_radius", "water_viscosity_pa_s"}
+                 "geometric_sd", "injection", "divergence_deg", "source_diameter_m",
+                 "max_strikes", "cutoff_speed_m_s", "contact_radius", "water_viscosity_pa_s"}
 
 
 def tracking_settings(cfg):
@@ -95,6 +96,7 @@ def tracking_settings(cfg):
             "fluid_acceleration": bool(tr.get("fluid_acceleration", True)),
             "median_d": number(tr, "median_diameter_m", pre, low=0, low_open=True),
             "geometric_sd": number(tr, "geometric_sd", pre, low=1, high=3),
+            "injection": choice(tr, "injection", pre, set(INJECTIONS)),
             "divergence": number(tr, "divergence_deg", pre, low=0, high=60),
             "source_d": (number(tr, "source_diameter_m", pre, low=0, low_open=True)
                          if tr.get("source_diameter_m") is not None else None),
@@ -116,7 +118,7 @@ def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
     start, diameters = nozzle_grains(
         st["grains"], angle_deg=a["angle_deg"], speed=a["speed_m_s"], diameter=source_d,
         standoff=a["standoff_m"], median_d=st["median_d"], geometric_sd=st["geometric_sd"],
-        divergence_deg=st["divergence"], seed=st["seed"])
+        divergence_deg=st["divergence"], injection=st["injection"], seed=st["seed"])
     angles, e_n, e_t = restitution_table(table)
     surface = (flow_ds["surface_x"].values, flow_ds["surface_h"].values)
     t0 = time.perf_counter()
@@ -148,6 +150,7 @@ def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
                     flow=str(flow_path), flow_dx_m=a["dx_m"], grains=st["grains"],
                     drag=st["drag"], fluid_acceleration=int(st["fluid_acceleration"]),
                     median_diameter_m=st["median_d"], geometric_sd=st["geometric_sd"],
+                    injection=st["injection"],
                     divergence_deg=st["divergence"], max_strikes=st["max_strikes"],
                     cutoff_speed_m_s=st["cutoff"], contact_radius=st["contact"],
                     water_viscosity_pa_s=st["mu"], abrasive_density_kg_m3=abrasive_density,

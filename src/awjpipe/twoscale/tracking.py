@@ -320,25 +320,34 @@ def track(flow, start, diameter, *, rho_p, rho_w, mu, drag="schiller_naumann",
             "count": count, "reason": reason, "final": final}
 
 
+INJECTIONS = ("gaussian", "disc")
+
+
 def nozzle_grains(n, *, angle_deg, speed, diameter, standoff, median_d, geometric_sd,
-                  divergence_deg=0.0, seed=1):
+                  divergence_deg=0.0, injection="gaussian", seed=1):
     """(start (n, 4), diameters (n,)) of grains leaving the nozzle exit, `standoff` [m]
-    up the jet's axis from the origin: across the section of a round nozzle of
-    `diameter` [m] (the in-plane coordinate of a uniform disc, whose standard deviation
-    is diameter / 4), at the jet's speed [m/s] along its axis, tilted outward by
-    divergence_deg / 2 x (offset / radius) for a jet that spreads at that full angle,
-    and log-normal diameters of that median [m] and geometric standard deviation
-    (1 for one size)."""
+    up the jet's axis from the origin, across the jet: `gaussian`, a Gaussian of standard
+    deviation diameter / 4 (the nozzle footprint's round Gaussian jet, so that with
+    drag off the strikes are that footprint), or `disc`, the in-plane coordinate of a
+    uniform disc of the nozzle's `diameter` [m] (the same standard deviation, a hard
+    edge). At the jet's speed [m/s] along its axis, tilted outward by divergence_deg / 2
+    x (offset / radius) for a jet that spreads at that full angle, with log-normal
+    diameters of that median [m] and geometric standard deviation (1 for one size)."""
+    if injection not in INJECTIONS:
+        raise ValueError(f"injection: allowed {INJECTIONS}, got {injection!r}")
     rng = np.random.default_rng(seed)
-    u = rng.random(n)
-    # inverse CDF of the disc's marginal, the semicircle: F(s) = 1/2 + (s sqrt(1 - s^2)
-    # + asin s) / pi on [-1, 1], solved by bisection on all grains at once
-    lo, hi = -np.ones(n), np.ones(n)
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        low = 0.5 + (mid * np.sqrt(1.0 - mid * mid) + np.arcsin(mid)) / math.pi < u
-        lo, hi = np.where(low, mid, lo), np.where(low, hi, mid)
-    s = 0.5 * (lo + hi)
+    if injection == "gaussian":
+        s = 0.5 * rng.standard_normal(n)     # offsets in radii: sigma = diameter / 4
+    else:
+        u = rng.random(n)
+        # inverse CDF of the disc's marginal, the semicircle: F(s) = 1/2 + (s sqrt(1 - s^2)
+        # + asin s) / pi on [-1, 1], solved by bisection on all grains at once
+        lo, hi = -np.ones(n), np.ones(n)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            low = 0.5 + (mid * np.sqrt(1.0 - mid * mid) + np.arcsin(mid)) / math.pi < u
+            lo, hi = np.where(low, mid, lo), np.where(low, hi, mid)
+        s = 0.5 * (lo + hi)
     sizes = median_d * np.exp(math.log(geometric_sd) * rng.standard_normal(n))
     a = math.radians(angle_deg)
     tilt = np.radians(0.5 * divergence_deg) * s
