@@ -63,16 +63,17 @@ def variant_stage(name, overrides, process_cfg, fidelity, analysis_cfg, table, f
     process = variant_process(process_cfg, overrides, name)
     tracked = process["footprint"]["source"] == "tracked"
     runs = {Path(r).name: Path(r) for case in CASES for r in case_runs[case]}
-    footprints = {}
+    footprints, tracked_angles = {}, set()
     for run, run_dir in runs.items():
         cfg = OmegaConf.to_container(OmegaConf.load(run_dir / "config.yaml"))
         tracks = None
         if tracked:
             angle = float(cfg["scene"]["angle"])
             tracks = out / "tracks" / f"{angle:g}.nc"
-            if not tracks.is_file():
+            if angle not in tracked_angles:   # once per angle (runs of one angle share it)
                 track_stage(flows[angle], table, process["tracking"], tracks,
                             cfg["scene"]["materials"]["abrasive"]["density"])
+                tracked_angles.add(angle)
         footprints[run] = out / "footprints" / f"{run}.nc"
         footprint_stage(run_dir, process["footprint"], footprints[run], tracks=tracks)
     calibration = out / "calibration.json"
