@@ -26,7 +26,7 @@ from awjpipe import __version__
 from awjpipe.analysis.claims import crossings
 from awjpipe.analysis.stages import InputError, analysis_settings
 from awjpipe.config.checks import ConfigError, choice, integer, known_keys, number
-from awjpipe.io.atomic import atomic_path, write_json
+from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
 from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, across, arrival_samples,
@@ -109,7 +109,8 @@ def tracking_settings(cfg):
 def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
     """tracks.nc: grains from the nozzle tracked through one averaged flow
     (`awjpipe.twoscale.tracking`), every strike with its position, velocity, incidence
-    and order, and how the first strikes' statistics move from half the grains to all."""
+    and order, and how the first strikes' statistics move from half the grains to all;
+    its wall time beside it (`timing_path`), since the dataset is a result."""
     st = tracking_settings(tracking_cfg)
     flow_ds = read_dataset(flow_path)
     flow = Flow.from_dataset(flow_ds)
@@ -147,7 +148,7 @@ def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
     stats = convergence(result, a["angle_deg"])
     ds.attrs.update(code_version=__version__, angle_deg=a["angle_deg"], speed_m_s=a["speed_m_s"],
                     nozzle_diameter_m=a["nozzle_diameter_m"], source_diameter_m=source_d,
-                    flow=str(flow_path), flow_dx_m=a["dx_m"], grains=st["grains"],
+                    flow=Path(flow_path).parent.name, flow_dx_m=a["dx_m"], grains=st["grains"],
                     drag=st["drag"], fluid_acceleration=int(st["fluid_acceleration"]),
                     median_diameter_m=st["median_d"], geometric_sd=st["geometric_sd"],
                     injection=st["injection"],
@@ -155,7 +156,7 @@ def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
                     cutoff_speed_m_s=st["cutoff"], contact_radius=st["contact"],
                     water_viscosity_pa_s=st["mu"], abrasive_density_kg_m3=abrasive_density,
                     mean_grain_volume_m3=float(np.mean(math.pi * diameters**3 / 6.0)),
-                    wall_time_s=wall, restitution_angles=json.dumps(angles.tolist()),
+                    restitution_angles=json.dumps(angles.tolist()),
                     restitution_normal=json.dumps(e_n.tolist()),
                     restitution_tangential=json.dumps(e_t.tolist()),
                     stop_counts=json.dumps(dict(zip(STOP_REASONS, np.bincount(
@@ -163,6 +164,7 @@ def track_stage(flow_path, table, tracking_cfg, out_path, abrasive_density):
                     **{f"convergence_{k}": v for k, v in stats.items()})
     with atomic_path(out_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
+    write_json(timing_path(out_path), {"wall_time_tracking_s": wall})
     return ds
 
 
