@@ -26,6 +26,11 @@ tracking:                  # source tracked: grains through the jet's averaged w
   cutoff_speed_m_s: 30.0   # a rebound slower than this is not tracked (removal ~ v^2)
   contact_radius: 0.5      # of the grain's diameter: its centre strikes this far from the surface
   water_viscosity_pa_s: 1.0e-3   # of the particle Reynolds number (water at 20 C)
+coupling:                  # the sensitivity table's coupled row (twoscale/coupling.py)
+  stages: 2                # equal intervals of a case's last time; at each later start
+                           # the pit becomes the surface of a new flow and new tracks
+                           # (1: no coupled row); `snakemake coupling_convergence` runs
+                           # twice as many beside it
 half_width: 800.0e-6       # m: the surface modelled spans |x| (and |y|) <= this
 cfl: 0.5                   # of the evolution's explicit step
 shadowing: true            # no flux where the surface hides a point from the jet

@@ -1,4 +1,4 @@
-# The jet's water over a rigid coating surface, time-averaged on a grid
+# The jet's water over an elastic coating surface, time-averaged on a grid
 # (src/awjpipe/scenes/flow.py): the carrier flow of the tracked footprint. The
 # spacing and the duration are the fidelity's (fidelity.flow_dx, flow_duration).
 defaults:
@@ -15,7 +15,7 @@ standoff: 400.0e-6         # m, inlet plane to the impact point along the axis (
 prefill_gap: 20.0e-6       # m, the jet column at t = 0 reaches this close to the surface
 half_width: 800.0e-6       # m: the coating spans |x| <= this (the process scale's half width)
 surface: null              # null: flat; {x_m: [...], h_m: [...]}: a pit, linear between points
-elastic_layers: 5          # spacings of elastic coating under the deepest point, on the
+elastic_layers: 5          # spacings of elastic coating under the local surface, on the
                            # fidelity's clamped wall layers
 average_from: 0.5          # fraction of the duration at which the average starts
 sample_every: 5            # steps between samples of the average

@@ -32,10 +32,13 @@ def test_whole_dag_produces_figures_and_claims(pipeline):
     summary = pd.read_csv(out / "test" / "two_scale" / "summary.csv").set_index("quantity")
     assert float(summary.loc["eta", "value"]) > 0
     # the footprint's sensitivity table: the pipeline's (tracked) footprint, then the
-    # variants the test fidelity runs, each with its own eta
     table = pd.read_csv(out / "test" / "two_scale" / "sensitivity.csv")
-    assert list(table["variant"]) == ["tracked (pipeline)", "nozzle"]
+    # variants the test fidelity runs, each with its own eta, and the footprint coupled
+    # to the growing pit under the tracked footprint's eta, with the datum it reaches
+    assert list(table["variant"]) == ["tracked (pipeline)", "nozzle", "coupled_2_stages"]
     assert (table["eta"] > 0).all() and table["eta"].nunique() == 2
+    assert table["eta"].iloc[2] == table["eta"].iloc[0]
+    assert table["datum_reached_m"].iloc[2] > 0
     assert table["crossing_separation_m"].notna().all()
     # the report's throughput: each AWJ run of the cases (the 3D run is not in `all`),
     # then the impact library as a whole; the rates are the runs' own measurements
@@ -180,6 +183,7 @@ def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
                            lambda text: replace_once(text, b"depth_m: 120.0e-6", b"depth_m: 100.0e-6"))
     assert jobs["calibrate"] == 1 and jobs["evolve"] == 7 and jobs["claims"] == 1
     assert jobs["footprint_variant"] == 1 and jobs["footprint_sensitivity"] == 1
+    assert jobs["coupled_evolve"] == 5 and jobs["coupled_point"] == 1   # B's 4 and C's run
     assert not {"simulate", "impact_run", "profiles", "impact_table", "verify", "flow_run",
                 "track"} & set(jobs)
 
@@ -196,6 +200,8 @@ def test_default_dry_run_lists_every_target(tmp_path):
     # the tracked footprint: one flow run and one tracking per angle, and the five
     # footprints of the sensitivity table beside the pipeline's
     assert jobs["flow_run"] == 4 and jobs["track"] == 4 and jobs["footprint_variant"] == 5
+    # the coupled row: case B's four points and case C's one, each with its later flows
+    assert jobs["coupled_evolve"] == 5 and jobs["coupled_point"] == 1
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text
 

@@ -1,4 +1,4 @@
-"""The flow scene's parts (awjpipe.scenes.flow): its surface, rigid bed, time average
+"""The flow scene's parts (awjpipe.scenes.flow): its surface, elastic bed, time average
 and steadiness measure, and its one-line config errors; the impact scene's
 restitution and the library's table of it."""
 
@@ -33,15 +33,35 @@ def test_the_coating_lies_below_the_surface_and_is_clamped_under_and_beside_it()
                                          "eos": {"kind": "polynomial", "K1": 131e9}})
     dx = 10e-6
     s = {"dx": dx, "half_width": 200e-6, "wall_layers": 3, "elastic_layers": 5,
-         "surface_x": np.array([-100e-6, 0.0, 100e-6]), "surface_h": np.array([0.0, -60e-6, 0.0])}
-    bed = build_bed(s, zro2)
-    assert np.all(bed.v == 0.0)
+         "surface_x": np.array([-100e-6, 0.0, 100e-6]), "surface_h": np.array([0.0, -63e-6, 0.0])}
+    water = material_from_config("water", {"density": 1000.0, "eos": {"kind": "polynomial",
+                                                                       "K1": 2.2e9}})
+    both = build_bed(s, zro2, water)
+    assert np.all(both.v == 0.0)
+    surface = np.interp(both.x[:, 0], s["surface_x"], s["surface_h"])
+    pool = both.mat == 0    # the pit starts full of water at rest, none above the surface
+    assert np.all(both.x[pool, 1] > surface[pool]) and np.all(both.x[pool, 1] < 0.0)
+    assert np.all(both.rho[pool] == 1000.0) and not both.kinematic[pool].any()
+    for xc in np.unique(both.x[:, 0].round(12)):   # each column full from its surface to 0
+        in_column = np.isclose(both.x[:, 0], xc, rtol=0.0, atol=1e-12)
+        depth = -np.interp(xc, s["surface_x"], s["surface_h"])
+        assert abs((in_column & pool).sum() - depth / dx) < 1.0, xc
+    bed = both.subset(~pool)
     assert np.all(bed.x[:, 1] < np.interp(bed.x[:, 0], s["surface_x"], s["surface_h"]))
+    # under the bottom: elastic, then the clamped walls, and nothing deeper
     column = np.abs(bed.x[:, 0]) < dx
-    free = np.unique(bed.x[column & ~bed.kinematic, 1].round(12))
+    free = np.unique(bed.x[column & ~bed.kinematic, 1].round(12))   # the two middle columns
     clamped = np.unique(bed.x[column & bed.kinematic, 1].round(12))
-    assert len(free) == 5 and len(clamped) == 3       # elastic under the bottom, then
-    assert clamped.max() < free.min()                 # the clamped walls
+    assert len(free) == 5 and len(clamped) == 3 and clamped.max() < free.min()
+    # beside a vertical wall, as thick across the wall as under the floor
+    s["surface_x"] = np.array([-100e-6, -99.9e-6, 99.9e-6, 100e-6])
+    s["surface_h"] = np.array([0.0, -203e-6, -203e-6, 0.0])
+    box = build_bed(s, zro2, water)
+    heights = np.unique(box.x[:, 1])
+    middle = heights[np.argmin(np.abs(heights + 100e-6))]   # the row halfway down the wall
+    row = (box.mat == 1) & (box.x[:, 1] == middle) & (box.x[:, 0] < 0.0)
+    assert (row & ~box.kinematic).sum() == 5 and (row & box.kinematic).sum() == 3
+    assert box.x[row, 0].min() > -100e-6 - 8 * dx
     assert bed.kinematic[np.abs(bed.x[:, 0]) > 200e-6].all()
 
 

@@ -1,5 +1,5 @@
 """The tracked footprint's pieces in awjpipe.twoscale.footprint: strikes grouped into
-direction classes, a grain's direction as a jet angle, and the two-sample test that
+direction classes, rebounds booked where they struck, a grain's direction as a jet angle, and the two-sample test that
 compares tracked strikes with an AWJ run's few arrivals."""
 
 import math
@@ -7,8 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from awjpipe.twoscale.footprint import (across, silverman_bandwidth, strike_classes,
-                                        strike_directions, two_sample_ks)
+from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
+from awjpipe.twoscale.footprint import (across, attached_removal, silverman_bandwidth,
+                                        strike_classes, strike_directions, two_sample_ks)
+from awjpipe.twoscale.stages import _Constant
 
 
 def test_a_strikes_direction_is_a_jet_angle():
@@ -48,6 +50,36 @@ def test_strikes_fall_into_direction_classes_whose_profiles_add_up_to_the_strike
     assert set(by_angle[100.0]["volumes"]) == {2.0}
     # one grid for every class
     assert np.array_equal(by_angle[80.0]["profile"][0], by_angle[100.0]["profile"][0])
+
+
+def test_rebounds_booked_where_they_struck_remove_their_volume_on_any_slope():
+    """30 rebounds of 1000 grains near x = -40 um removing 2e-15 m^3 each and 10 near
+    x = +60 um removing 6e-15: the booked removal per grain per unit x integrates to
+    their total over the grains, and a class straight down with that profile and a
+    constant V sinks a tilted plane by eta q V profile t whatever its slope (on the
+    section through the axis: q per m^2 there, the across-plane Gaussian's peak)."""
+    rng = np.random.default_rng(3)
+    x = np.concatenate([rng.normal(-40e-6, 5e-6, 30), rng.normal(60e-6, 5e-6, 10)])
+    removed = np.concatenate([np.full(30, 2e-15), np.full(10, 6e-15)])
+    c = attached_removal(x, removed, 1000, bandwidth=3e-6)
+    grid, density = c["profile"]
+    step = grid[1] - grid[0]
+    assert c["share"] == 0.04 and c["removal_m3"] == pytest.approx(removed.mean())
+    per_grain = c["share"] * c["removal_m3"] * density
+    assert per_grain.sum() * step == pytest.approx(removed.sum() / 1000)
+    right = grid > 10e-6   # the removal, not the count, weighs each side
+    assert per_grain[right].sum() / per_grain.sum() == pytest.approx(0.5, abs=1e-3)
+    eta, rate, t = 0.7, 100.0, 2.0   # a few um deep: slopes stay below 89 deg
+    jet = Jet(90.0, rate * c["share"], c["sigma_m"], profile=c["profile"])
+    cells = Grid(np.linspace(-100e-6, 100e-6, 201))
+    for slope in (0.0, 2.0, -5.0):
+        h0 = slope * cells.x
+        heights, _ = evolve(cells, [(jet, Hamiltonian(_Constant(c["removal_m3"]), 90.0))],
+                            eta, [t], h0=h0)
+        expected = (eta * rate * t * np.interp(cells.x, grid, per_grain)
+                    / (math.sqrt(2.0 * math.pi) * c["sigma_m"]))
+        np.testing.assert_allclose(h0 - heights[0], expected, rtol=1e-9,
+                                   atol=1e-9 * expected.max())
 
 
 def test_silverman_bandwidth_of_a_normal_sample():

@@ -80,6 +80,21 @@ def run_tracks(wildcards):
     return [f"{TWO}/tracks/{FLOWS['of_run'][wildcards.run]}.nc"]
 
 
+def flow_dir(run):
+    """The flat coating's flow run of an AWJ run's jet."""
+    return f"{FLOW_RUNS}/{FLOWS['of_run'][run]}"
+
+
+COUPLING_STAGES = int((PROCESS.get("coupling") or {}).get("stages", 1))
+# the sensitivity table's coupled row, where the footprint is tracked and coupled
+COUPLED = PROCESS["footprint"]["source"] == "tracked" and COUPLING_STAGES > 1
+
+
+def coupled_profiles(stages, case):
+    return [f"{TWO}/coupled/k{stages}/cases/{case}/runs/{run}/profiles.nc"
+            for run in case_runs(case)]
+
+
 def case_runs(case):
     return sorted({run for run, _ in PLAN["cases"][case]})
 

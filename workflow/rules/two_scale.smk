@@ -274,7 +274,8 @@ rule footprint_variant:
 
 rule footprint_sensitivity:
     input:
-        points=[f"{TWO}/sensitivity/{v}/point.json" for v in VARIANTS],
+        points=[f"{TWO}/sensitivity/{v}/point.json" for v in VARIANTS]
+        + ([f"{TWO}/coupled/k{COUPLING_STAGES}/point.json"] if COUPLED else []),
         two_b=f"{TWO}/cases/B/scaled.nc",
         two_c=f"{TWO}/cases/C/scaled.nc",
         two_fit=f"{TWO}/analysis/erosion_fit.nc",
@@ -291,6 +292,74 @@ rule footprint_sensitivity:
         "../envs/awjpipe.yaml"
     script:
         "../scripts/footprint_sensitivity.py"
+
+
+rule coupled_evolve:
+    input:
+        run=f"{OUT}/runs/{{run}}/run.json",
+        config=f"{OUT}/runs/{{run}}/config.yaml",
+        flow=lambda w: f"{flow_dir(w.run)}/flow.nc",
+        flow_config=lambda w: f"{flow_dir(w.run)}/config.yaml",
+        footprint=f"{TWO}/footprints/{{run}}.nc",
+        table=f"{TWO}/impact_table.nc",
+        calibration=f"{TWO}/calibration.json",
+        code=TWO_SCALE_CODE + FLOW_CODE,
+    output:
+        f"{TWO}/coupled/k{{stages}}/cases/{{case}}/runs/{{run}}/profiles.nc",
+        f"{TWO}/coupled/k{{stages}}/cases/{{case}}/runs/{{run}}/profiles.csv",
+        f"{TWO}/coupled/k{{stages}}/cases/{{case}}/runs/{{run}}/profiles.timing.json",
+        f"{TWO}/coupled/k{{stages}}/cases/{{case}}/runs/{{run}}/coupling.json",
+    wildcard_constraints:
+        stages=r"\d+",
+    params:
+        process=PROCESS,
+        fidelity=PROCESS_CELLS,
+        analysis=ANALYSIS,
+    threads: 1
+    log:
+        f"{TWO}/logs/coupled/k{{stages}}_{{case}}_{{run}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/coupled_evolve.py"
+
+
+rule coupled_point:
+    input:
+        b=lambda w: coupled_profiles(w.stages, "B"),
+        c=lambda w: coupled_profiles(w.stages, "C"),
+        calibration=f"{TWO}/calibration.json",
+        code=TWO_SCALE_CODE + ANALYSIS_CODE,
+    output:
+        f"{TWO}/coupled/k{{stages}}/point.json",
+        [f"{TWO}/coupled/k{{stages}}/cases/{case}/scaled.nc" for case in "BC"],
+        f"{TWO}/coupled/k{{stages}}/analysis/erosion_fit.nc",
+    wildcard_constraints:
+        stages=r"\d+",
+    params:
+        analysis=ANALYSIS,
+        out=lambda w: f"{TWO}/coupled/k{w.stages}",
+    log:
+        f"{TWO}/logs/coupled/k{{stages}}_point.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/coupled_point.py"
+
+
+rule coupling_convergence:
+    input:
+        coarse=coupled_profiles(COUPLING_STAGES, "B"),
+        fine=coupled_profiles(2 * COUPLING_STAGES, "B"),
+        code=TWO_SCALE_CODE,
+    output:
+        f"{TWO}/coupling_convergence.csv",
+    log:
+        f"{TWO}/logs/coupling_convergence.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/coupling_convergence.py"
 
 
 rule flow_resolution:

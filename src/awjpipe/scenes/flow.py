@@ -97,19 +97,52 @@ def surface_points(surface, half_width):
     return x, h
 
 
-def build_bed(s, coating):
-    """The coating at rest below z = h(x) over |x| <= the half width: `elastic_layers`
-    spacings under its deepest point, then `wall_layers` clamped (kinematic) ones,
-    clamped too beyond the half width."""
+def build_bed(s, coating, water):
+    """The coating at rest below z = h(x) over |x| <= the half width: the lattice points
+    within `elastic_layers` spacings of the surface (the distance to it, so a pit's
+    steep wall is as thick as its floor), then `wall_layers` clamped (kinematic) ones,
+    clamped too beyond the half width. Deeper coating is left out: no water reaches
+    it, and a deep pit would otherwise fill its whole depth with particles. A pit
+    starts full of water at rest, on the same lattice: the steady flow keeps it full,
+    and a jet filling an empty pit hammered its first water into the corners of the
+    lattice's stepped surface (two water particles met, and the runs stopped on the
+    pair-distance guard at 1.2-2.1 us)."""
     dx, wall = s["dx"], s["wall_layers"] * s["dx"]
-    bottom = float(s["surface_h"].min()) - s["elastic_layers"] * dx
+    skin = s["elastic_layers"] * dx
+    bottom = float(s["surface_h"].min()) - skin
     lo = [-s["half_width"] - wall, bottom - wall]
     hi = [s["half_width"] + wall, 0.0]
     x = lattice(lo, hi, dx)
-    x = x[x[:, 1] < np.interp(x[:, 0], s["surface_x"], s["surface_h"])]
-    clamped = (x[:, 1] < bottom) | (np.abs(x[:, 0]) > s["half_width"])
-    rho = coating.density
-    return Particles.create(x, np.zeros_like(x), rho * dx**2, rho, COATING, kinematic=clamped)
+    below = x[:, 1] < np.interp(x[:, 0], s["surface_x"], s["surface_h"])
+    depth = np.where(below, surface_distance(x, s["surface_x"], s["surface_h"], lo[0], hi[0],
+                                             dx / 8.0), 0.0)
+    solid = below & (depth <= skin + wall)
+    clamped = (depth[solid] > skin) | (np.abs(x[solid, 0]) > s["half_width"])
+    pool = x[~below & (np.abs(x[:, 0]) <= s["half_width"])]
+    return Particles.concatenate([
+        Particles.create(x[solid], np.zeros_like(x[solid]), coating.density * dx**2,
+                         coating.density, COATING, kinematic=clamped),
+        Particles.create(pool, np.zeros_like(pool), water.density * dx**2, water.density,
+                         WATER)])
+
+
+def surface_distance(points, sx, sh, x_lo, x_hi, step):
+    """Distance [m] of each point to the surface z = h(x) over [x_lo, x_hi], to within
+    `step` / 2 [m] (the surface sampled every `step` along x and along its steep
+    parts)."""
+    xs = np.concatenate([[x_lo], np.asarray(sx, float), [x_hi]])
+    hs = np.concatenate([[sh[0]], np.asarray(sh, float), [sh[-1]]])
+    lengths = np.hypot(np.diff(xs), np.diff(hs))
+    counts = np.maximum(np.ceil(lengths / step).astype(int), 1)
+    frac = np.concatenate([np.arange(n) / n for n in counts] + [[1.0]])
+    seg = np.concatenate([np.full(n, k) for k, n in enumerate(counts)] + [[len(counts) - 1]])
+    samples = np.stack([xs[seg] + frac * np.diff(xs)[seg], hs[seg] + frac * np.diff(hs)[seg]], 1)
+    out = np.empty(len(points))
+    for start in range(0, len(points), 2048):   # bounded memory
+        chunk = points[start:start + 2048]
+        d2 = ((chunk[:, None, :] - samples[None, :, :]) ** 2).sum(axis=-1)
+        out[start:start + 2048] = np.sqrt(d2.min(axis=1))
+    return out
 
 
 class FlowAverage:
@@ -162,7 +195,7 @@ def run(cfg, outdir):
     outdir = Path(outdir)
     mats = materials(cfg["scene"], MATERIALS)
     dx = s["dx"]
-    bed = build_bed(s, mats[COATING])
+    bed = build_bed(s, mats[COATING], mats[WATER])
     inlet = JetInlet(dim=2, dx=dx, speed=s["speed"], diameter=s["nozzle_diameter"],
                      angle_deg=s["angle"], standoff=s["standoff"], concentration=0.0,
                      seed=0, water=(WATER, mats[WATER].density), abrasive=(WATER, 0.0),

@@ -20,8 +20,10 @@ arrivals of an AWJ run (`awjpipe.scenes.arrivals`; docs/footprint.md, docs/two-s
 Which footprint the process scale uses is `process.footprint.source`:
 - `tracked` (default): grains tracked from the nozzle through the jet's time-averaged
   SPH water flow (`awjpipe.twoscale.tracking`), each strike booked with its position,
-  velocity and incidence; `strike_classes` groups them by direction for the surface
-  evolution. The water steers the grains: a 25 um alumina grain at 300 m/s of slip
+  velocity and incidence; `strike_classes` groups the first strikes by direction for
+  the surface evolution, and `attached_removal` books the rebounds inside a pit where
+  they struck (a beam along a rebound's direction would be shadowed by the wall it
+  left). The water steers the grains: a 25 um alumina grain at 300 m/s of slip
   has Re_p = rho_w |u - v| d / mu = 7 500, in Newton's regime (C_d = 0.44), so its
   response time 4 rho_p d / (3 rho_w C_d |u - v|) is about 1 us against the
   stagnation zone's D / U = 0.7 us: a Stokes number of order 1, not hundreds;
@@ -155,6 +157,27 @@ def strike_classes(x, z, vx, vz, volume, grains, angle_deg, width_deg, bandwidth
                     "speeds": speed[pick], "deltas": theta[pick] - centre,
                     "volumes": np.asarray(volume, float)[pick], "strikes": int(sel.size)})
     return out
+
+
+def attached_removal(x, removed, grains, bandwidth):
+    """Strikes booked where they struck, for the surface evolution's class straight down
+    (x [m], the volume each removes per unit eta [m^3]): `share` (strikes per grain
+    injected), `removal_m3` (their mean removal) and `profile`, the density [1/m] of x
+    weighted by removal, a histogram smoothed by a Gaussian kernel of `bandwidth` [m],
+    so that share x removal x profile is the volume removed per grain per unit x."""
+    x, removed = np.asarray(x, float), np.asarray(removed, float)
+    step = bandwidth / 4.0
+    reach = float(np.abs(x).max()) + 5.0 * bandwidth
+    edges = np.arange(-reach, reach + step, step)
+    offsets = np.arange(-4.0 * bandwidth, 4.0 * bandwidth + 0.5 * step, step)
+    kernel = np.exp(-0.5 * (offsets / bandwidth) ** 2)
+    weights = np.convolve(np.histogram(x, edges, weights=removed)[0], kernel / kernel.sum(),
+                          mode="same")
+    total = float(removed.sum())
+    return {"share": x.size / grains, "removal_m3": total / x.size,
+            "sigma_m": float(np.std(x, ddof=1)) if x.size > 1 else 0.0,
+            "profile": (0.5 * (edges[1:] + edges[:-1]),
+                        weights / (total * step) if total > 0 else weights)}
 
 
 def two_sample_ks(a, b):

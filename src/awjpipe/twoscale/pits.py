@@ -44,35 +44,76 @@ def surface_grid(x, final_height, sigma, dx):
     return Grid(np.arange(n_lo, n_hi + 1) * dx, np.arange(-n_y, n_y + 1) * dx)
 
 
+def evolve_stages(grid, model_at, starts, eta, times, st):
+    """Heights at `times` [s] from the flat surface, the grains of stage j (model_at(j,
+    h): its Process, given the surface h at the stage's start, None at t = 0) acting
+    from starts[j] [s] to the next start or the last time; a single stage (starts
+    [0]) is one call of `evolve`. Returns (heights, diagnostics summed over stages)."""
+    ends = list(starts[1:]) + [float(times[-1])]
+    h, heights = None, []
+    diag = {"steps": 0, "dt_max_s": 0.0, "max_slope": 0.0, "overhang": False}
+    for j, (start, end) in enumerate(zip(starts, ends)):
+        model = model_at(j, h)
+        wanted = [t for t in times if start < t <= end]
+        out_times = np.array(wanted if wanted and wanted[-1] == end else wanted + [end])
+        out, d = evolve(grid, model.classes, eta, out_times - start, h0=h, cfl=st["cfl"],
+                        shadowing=st["shadowing"])
+        heights.extend(out[:len(wanted)])
+        h = out[-1]
+        diag = {"steps": diag["steps"] + d["steps"],
+                "dt_max_s": max(diag["dt_max_s"], d["dt_max_s"]),
+                "max_slope": max(diag["max_slope"], d["max_slope"]),
+                "overhang": diag["overhang"] or d["overhang"]}
+    return np.array(heights), diag
+
+
+def case_times(analysis_cfg, case):
+    """The case's experiment times [s] (analysis.experiment_time_min)."""
+    times_min = analysis_settings(analysis_cfg)["experiment_time_min"].get(case)
+    if not times_min:
+        raise ConfigError(f"analysis.experiment_time_min.{case}: required for the two-scale "
+                          f"pits, got {times_min}")
+    return np.asarray(times_min, float) * 60.0
+
+
+def read_eta(calibration):
+    cal_path = Path(calibration)
+    if not cal_path.is_file():
+        raise InputError(f"{cal_path}: missing")
+    return float(json.loads(cal_path.read_text())["eta"])
+
+
 def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, analysis_cfg, case,
                  nc_path, csv_path):
     """The two-scale pit's profiles, netCDF and CSV (see the module docstring)."""
     st = process_settings(process_cfg)
-    an = analysis_settings(analysis_cfg)
-    times_min = an["experiment_time_min"].get(case)
-    if not times_min:
-        raise ConfigError(f"analysis.experiment_time_min.{case}: required for the two-scale "
-                          f"pits, got {times_min}")
-    times = np.asarray(times_min, float) * 60.0
-    cal_path = Path(calibration)
-    if not cal_path.is_file():
-        raise InputError(f"{cal_path}: missing")
-    eta = float(json.loads(cal_path.read_text())["eta"])
+    times = case_times(analysis_cfg, case)
+    eta = read_eta(calibration)
     fp = read_dataset(footprint_path)
     model = process_model(fp, table, st)
+    return pit_profiles(fp, [model], [0.0], eta, times, st, fidelity, analysis_cfg, case,
+                        nc_path, csv_path)
+
+
+def pit_profiles(fp, models, starts, eta, times, st, fidelity, analysis_cfg, case, nc_path,
+                 csv_path, model_at=None, attrs=None):
+    """Evolve the section and the 3D surface under the stages' models (`evolve_stages`;
+    `model_at` builds them for the section, one by one, where they depend on the pit,
+    and fills `models`) and write the profiles (netCDF, CSV) and their wall times."""
+    an = analysis_settings(analysis_cfg)
     dx = number(fidelity, "process_dx", "fidelity", low=0, low_open=True)
     grid = section_grid(st, dx)
     t0 = time.perf_counter()
-    heights, diag = evolve(grid, model.classes, eta, times, cfl=st["cfl"],
-                           shadowing=st["shadowing"])
+    heights, diag = evolve_stages(grid, model_at or (lambda j, h: models[j]), starts, eta,
+                                  times, st)
     wall_section = time.perf_counter() - t0
+    model = models[0]
     surface = None
     if st["surface_3d"]:
         dx3 = number(fidelity, "process_dx_3d", "fidelity", low=0, low_open=True)
         grid3 = surface_grid(grid.x, heights[-1], model.sigma, dx3)
         t0 = time.perf_counter()
-        surface, diag3 = evolve(grid3, model.classes, eta, times,
-                                cfl=st["cfl"], shadowing=st["shadowing"])
+        surface, diag3 = evolve_stages(grid3, lambda j, h: models[j], starts, eta, times, st)
         wall_3d = time.perf_counter() - t0
     x = grid.x
     rows = []
@@ -133,7 +174,7 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
         max_slope=diag["max_slope"], overhang=int(diag["overhang"]),
         reaches_bond_coat=int(float(table_df["max_depth"].max()) > st["coating_thickness"]),
         steps_3d=diag3["steps"] if surface is not None else 0,
-        analysis_config=json.dumps(dict(analysis_cfg), default=str))
+        analysis_config=json.dumps(dict(analysis_cfg), default=str), **(attrs or {}))
     with atomic_path(nc_path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
     with atomic_path(csv_path) as tmp:

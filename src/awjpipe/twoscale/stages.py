@@ -30,7 +30,7 @@ from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.io.datasets import read_dataset
 from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
 from awjpipe.twoscale.footprint import (READINGS, abrasive_mass_flow, across, arrival_samples,
-                                        effective_removal, footprint, nozzle_footprint,
+                                        attached_removal, effective_removal, footprint, nozzle_footprint,
                                         silverman_bandwidth, strike_classes, strike_directions,
                                         two_sample_ks)
 from awjpipe.twoscale.library import removal_law, restitution_table
@@ -40,8 +40,8 @@ from awjpipe.twoscale.tracking import (DRAG_LAWS, INJECTIONS, STOP_REASONS, Flow
 MODEL = "two_scale"
 SOURCES = ("nozzle", "sph", "tracked")
 DATUMS = ("crossing_depth", "max_depth")
-PROCESS_KEYS = {"footprint", "tracking", "sensitivity", "half_width", "cfl", "shadowing",
-                "surface_3d", "coating_thickness", "calibration"}
+PROCESS_KEYS = {"footprint", "tracking", "coupling", "sensitivity", "half_width", "cfl",
+                "shadowing", "surface_3d", "coating_thickness", "calibration"}
 
 
 def process_settings(cfg):
@@ -51,8 +51,12 @@ def process_settings(cfg):
     if unknown:
         raise ConfigError(f"process.{unknown[0]}: unknown key; allowed: {sorted(PROCESS_KEYS)}")
     cal = dict(cfg.get("calibration") or {})
+    coupling = dict(cfg.get("coupling") or {})
+    known_keys(coupling, {"stages"}, "process.coupling")
     out = {**footprint_settings(cfg.get("footprint")),
            **({"tracking": tracking_settings(cfg["tracking"])} if "tracking" in cfg else {}),
+           "coupling_stages": integer(coupling, "stages", "process.coupling", low=1, high=32,
+                                      default=1),
            "half_width": number(cfg, "half_width", "process", low=0, low_open=True),
            "cfl": number(cfg, "cfl", "process", low=0, high=1, low_open=True),
            "shadowing": bool(cfg.get("shadowing", True)),
@@ -255,6 +259,7 @@ STRIKE_VARIABLES = {"x": {"units": "m", "long_name": "contact point x"},
                     "z": {"units": "m", "long_name": "contact point height"},
                     "vx": {"units": "m/s", "long_name": "velocity before the strike, x"},
                     "vz": {"units": "m/s", "long_name": "velocity before the strike, z"},
+                    "alpha": {"units": "deg", "long_name": "incidence from the local surface"},
                     "volume": {"units": "m^3", "long_name": "the striking grain's volume"},
                     "order": {"units": "1", "long_name": "the grain's n-th strike"}}
 
@@ -276,6 +281,7 @@ def tracked_footprint(strikes):
                                         strikes["vz"].values[first]) - a["angle_deg"],
             "strikes": {"x": strikes["x"].values, "z": strikes["z"].values,
                         "vx": strikes["vx"].values, "vz": strikes["vz"].values,
+                        "alpha": strikes["alpha"].values,
                         "volume": volume[strikes["strike_grain"].values],
                         "order": strikes["order"].values},
             "tracked_grains": int(a["grains"]),
@@ -331,18 +337,39 @@ def process_model(fp, table, st):
     rate = mass_flow / (rho_p * fp.attrs["tracked_mean_grain_volume_m3"])
     sigma_y = fp.attrs["sigma_m"]
     x, z = fp["strike_x"].values, fp["strike_z"].values
+    vx, vz = fp["strike_vx"].values, fp["strike_vz"].values
+    volume, grains = fp["strike_volume"].values, fp.attrs["tracked_grains"]
     first = fp["strike_order"].values == 1
     bandwidth = silverman_bandwidth(across(x[first], z[first], fp.attrs["angle_deg"]))
+    # first strikes arrive from the nozzle, from above: beams by direction, shadowed as
+    # the surface moves; rebounds inside a pit (and any strike moving upward) are
+    # booked where they struck (`attached_removal`)
+    beam = first & (vz < 0.0)
     classes = []
-    for c in strike_classes(x, z, fp["strike_vx"].values, fp["strike_vz"].values,
-                            fp["strike_volume"].values, fp.attrs["tracked_grains"],
+    for c in strike_classes(x[beam], z[beam], vx[beam], vz[beam], volume[beam], grains,
                             fp.attrs["angle_deg"], st["class_width"], bandwidth):
         alpha, removal = effective_removal(law, c["speeds"], c["deltas"], weights=c["volumes"])
         jet = Jet(c["angle_deg"], rate * c["share"], c["sigma_m"], sigma_y=sigma_y,
                   profile=c["profile"])
         classes.append((jet, Hamiltonian(_Interpolated(alpha, removal), c["angle_deg"])))
+    if (~beam).any():
+        removed = law(fp["strike_alpha"].values[~beam], np.hypot(vx, vz)[~beam]) * volume[~beam]
+        c = attached_removal(x[~beam], removed, grains, bandwidth)
+        jet = Jet(90.0, rate * c["share"], c["sigma_m"], sigma_y=sigma_y, profile=c["profile"])
+        classes.append((jet, Hamiltonian(_Constant(c["removal_m3"]), 90.0)))
     return Process(classes, fp.attrs["angle_deg"], rate, sigma_y, fp.attrs["r0_m"], mass_flow,
                    fp.attrs["coating_density_kg_m3"])
+
+
+class _Constant:
+    """V(alpha) = value [m^3] at every incidence: with a class straight down, unshadowed,
+    the surface sinks at eta q V whatever its slope (removal booked per unit x)."""
+
+    def __init__(self, value):
+        self.value = float(value)
+
+    def __call__(self, alpha_deg):
+        return np.full(np.shape(alpha_deg), self.value)
 
 
 class _Interpolated:

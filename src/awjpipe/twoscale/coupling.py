@@ -1,0 +1,157 @@
+"""The tracked footprint coupled to the growing pit (docs/footprint.md, "Coupling"):
+one case point's evolution in `stages` equal intervals of its last time T. Stage 0
+takes the flat coating's flow and tracks, the pipeline's own. At the start of stage
+j > 0, the section's pit h(x, jT/k) becomes the surface of a new water-only flow
+(scene flow, `scene.surface`); the grains are tracked through it and strike the pit
+itself, and their classes drive the surface over the stage. The 3D surface follows
+the section's stages.
+
+eta is the tracked footprint's (calibration.json), not fitted again: a calibration
+would need new flows for every trial eta. How far the coupled pits then land from
+the datum is booked beside the footprint metrics (`point_stage`).
+
+`convergence_stage` compares the pits at the last time under k and 2k stages.
+"""
+
+import copy
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from omegaconf import OmegaConf
+
+from awjpipe.analysis.claims import crossings
+from awjpipe.analysis.stages import InputError, case_stage, erosion_fit_stage
+from awjpipe.config.checks import number
+from awjpipe.io.atomic import atomic_path, write_json
+from awjpipe.io.datasets import read_dataset
+from awjpipe.scenes import flow as flow_scene
+from awjpipe.twoscale.pits import case_times, pit_profiles, read_eta
+from awjpipe.twoscale.sensitivity import footprint_metrics
+from awjpipe.twoscale.stages import (footprint_stage, process_model, process_settings,
+                                     section_grid, track_stage)
+
+
+def stage_starts(last_time, stages):
+    """Start [s] of each of `stages` equal intervals of [0, last_time]."""
+    return [last_time * j / stages for j in range(stages)]
+
+
+def pit_surface(x, h):
+    """scene.surface of a section's pit: its points, none above the original surface."""
+    return {"x_m": [float(v) for v in x], "h_m": [float(v) for v in np.minimum(h, 0.0)]}
+
+
+def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, process_cfg,
+                         fidelity, analysis_cfg, case, stages, out_dir, nc_path, csv_path):
+    """profiles.nc and .csv of one case point with the footprint coupled to its pit
+    (module docstring); each later stage's flow, tracks and footprint under
+    out_dir/stage_<j>/."""
+    st = process_settings(process_cfg)
+    if st["source"] != "tracked":
+        raise InputError(f"process.footprint.source: coupling needs tracked, got {st['source']}")
+    times = case_times(analysis_cfg, case)
+    eta = read_eta(calibration)
+    first = read_dataset(footprint_path)
+    flat = OmegaConf.to_container(OmegaConf.load(Path(flow_dir) / "config.yaml"))
+    run_cfg = OmegaConf.to_container(OmegaConf.load(Path(run_dir) / "config.yaml"))
+    density = run_cfg["scene"]["materials"]["abrasive"]["density"]
+    x = section_grid(st, number(fidelity, "process_dx", "fidelity", low=0, low_open=True)).x
+    starts = stage_starts(float(times[-1]), stages)
+    models, flows = [process_model(first, table, st)], []
+
+    def model_at(j, h):
+        if j == 0:
+            return models[0]
+        stage = Path(out_dir) / f"stage_{j}"
+        stage.mkdir(parents=True, exist_ok=True)
+        cfg = copy.deepcopy(flat)
+        cfg["scene"]["surface"] = pit_surface(x, h)
+        OmegaConf.save(OmegaConf.create(cfg), stage / "config.yaml")
+        print(f"coupling stage {j} of {stages} at t = {starts[j]:.4g} s: flow over the pit "
+              f"(depth {-h.min() * 1e6:.0f} um)", flush=True)
+        flow_scene.run(cfg, stage)
+        run = json.loads((stage / "run.json").read_text())
+        flows.append({"start_s": starts[j], "depth_m": float(-h.min()),
+                      "steadiness_mean": run["steadiness_mean"],
+                      "steadiness_max": run["steadiness_max"],
+                      "wall_time_s": run["wall_time_s"]})
+        track_stage(stage / "flow.nc", table, process_cfg["tracking"], stage / "tracks.nc",
+                    density)
+        footprint_stage(run_dir, process_cfg["footprint"], stage / "footprint.nc",
+                        tracks=stage / "tracks.nc")
+        fp = read_dataset(stage / "footprint.nc")
+        order = fp["strike_order"].values
+        flows[-1].update(strikes=int(order.size), later_strikes=int((order > 1).sum()))
+        models.append(process_model(fp, table, st))
+        return models[j]
+
+    attrs = {"coupling_stages": stages, "coupling_starts_s": json.dumps(starts)}
+    ds = pit_profiles(first, models, starts, eta, times, st, fidelity, analysis_cfg, case,
+                      nc_path, csv_path, model_at=model_at,
+                      attrs=attrs | {"coupling_flows": json.dumps(flows)})
+    write_json(Path(out_dir) / "coupling.json", {"stages": stages, "starts_s": starts,
+                                                 "flows": flows})
+    return ds
+
+
+def point_stage(profiles_b, profiles_c, calibration, analysis_cfg, out_dir, stages):
+    """point.json of the coupled footprint in the sensitivity table (the cases' tables
+    and case B's fit under out_dir), with the datum the coupled pits reach under the
+    tracked footprint's eta."""
+    out = Path(out_dir)
+    scaled = {}
+    for case, profiles in (("B", profiles_b), ("C", profiles_c)):
+        scaled[case] = out / "cases" / case / "scaled.nc"
+        case_stage(case, profiles, scaled[case], scaled[case].with_name("summary.csv"))
+    fit = out / "analysis" / "erosion_fit.nc"
+    erosion_fit_stage(profiles_b, analysis_cfg, fit, fit.with_suffix(".csv"), "two_scale")
+    metrics = footprint_metrics(scaled["B"], scaled["C"], fit, calibration)
+    cal = json.loads(Path(calibration).read_text())
+    metrics["datum_reached_m"] = datum_reached(profiles_b, cal["datum_time_s"], cal["datum"])
+    metrics["datum_depth_m"] = cal["datum_depth_m"]
+    point = {"variant": f"coupled_{stages}_stages", "overrides": {"coupling": {"stages": stages}},
+             **metrics}
+    write_json(out / "point.json", point)
+    return point
+
+
+def datum_reached(profiles, time_s, datum):
+    """The mean crossing depth [m] of the profiles at `time_s` (datum crossing_depth) or
+    the 90 deg pit's deepest point (max_depth), as calibrate_stage measures it."""
+    sets = [read_dataset(p) for p in profiles]
+    depths, angles = [], []
+    for ds in sets:
+        k = int(np.argmin(np.abs(ds["time"].values - time_s)))
+        depths.append(np.maximum(-ds["height_two_scale"].values[k], 0.0))
+        angles.append(float(ds.attrs["angle_deg"]))
+    if datum == "max_depth":
+        return float(depths[angles.index(90.0)].max()) if 90.0 in angles else float("nan")
+    x, threshold = sets[0]["x"].values, float(sets[0].attrs["depth_threshold_m"])
+    found = [float(np.interp(xc, x, depths[i]))
+             for i in range(len(depths)) for j in range(i + 1, len(depths))
+             for xc in crossings(x, depths[i], depths[j], threshold)]
+    return float(np.mean(found)) if found else float("nan")
+
+
+def convergence_stage(coarse, fine, out_csv):
+    """coupling_convergence.csv: per case point (coarse, fine: profiles.nc under k and 2k
+    stages, the same points in the same order), the deepest point and the width at the
+    last time under each, and their relative change."""
+    rows = []
+    for path_k, path_2k in zip(coarse, fine):
+        k, k2 = read_dataset(path_k), read_dataset(path_2k)
+        if k.attrs["angle_deg"] != k2.attrs["angle_deg"]:
+            raise InputError(f"{path_k} and {path_2k}: pits at different angles")
+        row = {"angle_deg": k.attrs["angle_deg"], "time_s": float(k["time"].values[-1]),
+               "stages": int(k.attrs.get("coupling_stages", 1)),
+               "stages_fine": int(k2.attrs.get("coupling_stages", 1))}
+        for key in ("max_depth", "width"):
+            a, b = (float(d[f"{key}_two_scale"].values[-1]) for d in (k, k2))
+            row.update({f"{key}_m": a, f"{key}_fine_m": b, f"{key}_change": a / b - 1.0})
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    with atomic_path(out_csv) as tmp:
+        table.to_csv(tmp, index=False)
+    return table
