@@ -47,7 +47,7 @@ def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, 
                          fidelity, analysis_cfg, case, stages, out_dir, nc_path, csv_path):
     """profiles.nc and .csv of one case point with the footprint coupled to its pit
     (module docstring); each later stage's flow, tracks and footprint under
-    out_dir/stage_<j>/."""
+    out_dir/stage_<j>/; the flows' wall times go with the profiles' (`timing_path`)."""
     st = process_settings(process_cfg)
     if st["source"] != "tracked":
         raise InputError(f"process.footprint.source: coupling needs tracked, got {st['source']}")
@@ -59,7 +59,7 @@ def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, 
     density = run_cfg["scene"]["materials"]["abrasive"]["density"]
     x = section_grid(st, number(fidelity, "process_dx", "fidelity", low=0, low_open=True)).x
     starts = stage_starts(float(times[-1]), stages)
-    models, flows = [process_model(first, table, st)], []
+    models, flows, walls = [process_model(first, table, st)], [], []
 
     def model_at(j, h):
         if j == 0:
@@ -75,8 +75,8 @@ def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, 
         run = json.loads((stage / "run.json").read_text())
         flows.append({"start_s": starts[j], "depth_m": float(-h.min()),
                       "steadiness_mean": run["steadiness_mean"],
-                      "steadiness_max": run["steadiness_max"],
-                      "wall_time_s": run["wall_time_s"]})
+                      "steadiness_max": run["steadiness_max"]})
+        walls.append(run["wall_time_s"])
         track_stage(stage / "flow.nc", table, process_cfg["tracking"], stage / "tracks.nc",
                     density)
         footprint_stage(run_dir, process_cfg["footprint"], stage / "footprint.nc",
@@ -90,7 +90,8 @@ def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, 
     attrs = {"coupling_stages": stages, "coupling_starts_s": json.dumps(starts)}
     ds = pit_profiles(first, models, starts, eta, times, st, fidelity, analysis_cfg, case,
                       nc_path, csv_path, model_at=model_at,
-                      attrs=attrs | {"coupling_flows": json.dumps(flows)})
+                      attrs=attrs | {"coupling_flows": json.dumps(flows)},
+                      timing={"wall_time_flows_s": walls})
     write_json(Path(out_dir) / "coupling.json", {"stages": stages, "starts_s": starts,
                                                  "flows": flows})
     return ds

@@ -96,10 +96,11 @@ def evolve_stage(footprint_path, table, calibration, process_cfg, fidelity, anal
 
 
 def pit_profiles(fp, models, starts, eta, times, st, fidelity, analysis_cfg, case, nc_path,
-                 csv_path, model_at=None, attrs=None):
+                 csv_path, model_at=None, attrs=None, timing=None):
     """Evolve the section and the 3D surface under the stages' models (`evolve_stages`;
     `model_at` builds them for the section, one by one, where they depend on the pit,
-    and fills `models`) and write the profiles (netCDF, CSV) and their wall times."""
+    and fills `models`) and write the profiles (netCDF, CSV) and their wall times (with
+    `timing`'s)."""
     an = analysis_settings(analysis_cfg)
     dx = number(fidelity, "process_dx", "fidelity", low=0, low_open=True)
     grid = section_grid(st, dx)
@@ -180,5 +181,6 @@ def pit_profiles(fp, models, starts, eta, times, st, fidelity, analysis_cfg, cas
     with atomic_path(csv_path) as tmp:
         table_df.assign(time_experiment=times).to_csv(tmp, index=False)
     write_json(timing_path(nc_path), {"wall_time_section_s": wall_section,
-                                      "wall_time_3d_s": wall_3d if surface is not None else 0.0})
+                                      "wall_time_3d_s": wall_3d if surface is not None else 0.0,
+                                      **(timing or {})})
     return ds
