@@ -165,9 +165,14 @@ def test_slurm_outputs_equal_the_local_run_byte_for_byte(slurm_run):
     assert not differ, differ
     points = sum(len({run for run, _ in pts}) for case, pts in plan("test")["cases"].items()
                  if case != "pit3d")   # a run shared by cases has a profile in each
-    # SPH and two-scale (the sensitivity table's footprints make their own beside them)
-    assert sum(k.endswith("profiles.nc") and "/sensitivity/" not in k for k in made) == 2 * points
+    # SPH and two-scale (the sensitivity table's footprints and the coupled row make
+    # their own beside them)
+    own = [k for k in made if k.endswith("profiles.nc") and not
+           k.startswith(("test/two_scale/sensitivity/", "test/two_scale/coupled/"))]
+    assert len(own) == 2 * points
     assert any(k.startswith("test/two_scale/sensitivity/") for k in made)
+    assert any(k.startswith("test/two_scale/coupled/") and k.endswith("stage_1/flow.nc")
+               for k in made)
     assert sum(k.startswith("test/figures/") and k.endswith(".png") for k in made) == 8
 
 
