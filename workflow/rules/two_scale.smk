@@ -337,6 +337,7 @@ rule coupled_point:
     wildcard_constraints:
         stages=r"\d+",
     params:
+        process=PROCESS,
         analysis=ANALYSIS,
         out=lambda w: f"{TWO}/coupled/k{w.stages}",
     log:

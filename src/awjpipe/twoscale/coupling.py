@@ -21,7 +21,6 @@ import numpy as np
 import pandas as pd
 from omegaconf import OmegaConf
 
-from awjpipe.analysis.claims import crossings
 from awjpipe.analysis.stages import InputError, case_stage, erosion_fit_stage
 from awjpipe.config.checks import number
 from awjpipe.io.atomic import atomic_path, write_json
@@ -29,8 +28,8 @@ from awjpipe.io.datasets import read_dataset
 from awjpipe.scenes import flow as flow_scene
 from awjpipe.twoscale.pits import case_times, pit_profiles, read_eta
 from awjpipe.twoscale.sensitivity import footprint_metrics
-from awjpipe.twoscale.stages import (footprint_stage, process_model, process_settings,
-                                     section_grid, track_stage)
+from awjpipe.twoscale.stages import (datum_value, footprint_stage, process_model,
+                                     process_settings, section_grid, track_stage)
 
 
 def stage_starts(last_time, stages):
@@ -97,7 +96,8 @@ def coupled_evolve_stage(run_dir, flow_dir, footprint_path, table, calibration, 
     return ds
 
 
-def point_stage(profiles_b, profiles_c, calibration, analysis_cfg, out_dir, stages):
+def point_stage(profiles_b, profiles_c, calibration, process_cfg, analysis_cfg, out_dir,
+                stages):
     """point.json of the coupled footprint in the sensitivity table (the cases' tables
     and case B's fit under out_dir), with the datum the coupled pits reach under the
     tracked footprint's eta."""
@@ -109,31 +109,25 @@ def point_stage(profiles_b, profiles_c, calibration, analysis_cfg, out_dir, stag
     fit = out / "analysis" / "erosion_fit.nc"
     erosion_fit_stage(profiles_b, analysis_cfg, fit, fit.with_suffix(".csv"), "two_scale")
     metrics = footprint_metrics(scaled["B"], scaled["C"], fit, calibration)
-    cal = json.loads(Path(calibration).read_text())
-    metrics["datum_reached_m"] = datum_reached(profiles_b, cal["datum_time_s"], cal["datum"])
-    metrics["datum_depth_m"] = cal["datum_depth_m"]
+    st = process_settings(process_cfg)
+    metrics["datum_reached_m"] = datum_reached(profiles_b, st)
+    metrics["datum_depth_m"] = st["datum_depth"]
     point = {"variant": f"coupled_{stages}_stages", "overrides": {"coupling": {"stages": stages}},
              **metrics}
     write_json(out / "point.json", point)
     return point
 
 
-def datum_reached(profiles, time_s, datum):
-    """The mean crossing depth [m] of the profiles at `time_s` (datum crossing_depth) or
-    the 90 deg pit's deepest point (max_depth), as calibrate_stage measures it."""
+def datum_reached(profiles, st):
+    """The calibration datum (`datum_value`) measured on the profiles at the datum's
+    time, as calibrate_stage measures it on its own pits."""
     sets = [read_dataset(p) for p in profiles]
-    depths, angles = [], []
+    depths = []
     for ds in sets:
-        k = int(np.argmin(np.abs(ds["time"].values - time_s)))
+        k = int(np.argmin(np.abs(ds["time"].values - st["datum_time"])))
         depths.append(np.maximum(-ds["height_two_scale"].values[k], 0.0))
-        angles.append(float(ds.attrs["angle_deg"]))
-    if datum == "max_depth":
-        return float(depths[angles.index(90.0)].max()) if 90.0 in angles else float("nan")
-    x, threshold = sets[0]["x"].values, float(sets[0].attrs["depth_threshold_m"])
-    found = [float(np.interp(xc, x, depths[i]))
-             for i in range(len(depths)) for j in range(i + 1, len(depths))
-             for xc in crossings(x, depths[i], depths[j], threshold)]
-    return float(np.mean(found)) if found else float("nan")
+    return datum_value(sets[0]["x"].values, depths, [float(ds.attrs["angle_deg"]) for ds in sets],
+                       st, float(sets[0].attrs["depth_threshold_m"]))[0]
 
 
 def convergence_stage(coarse, fine, out_csv):

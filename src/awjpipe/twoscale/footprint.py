@@ -136,19 +136,15 @@ def strike_classes(x, z, vx, vz, volume, grains, angle_deg, width_deg, bandwidth
     theta = strike_directions(vx, vz)
     speed = np.hypot(vx, vz)
     index = np.round((theta - angle_deg) / width_deg).astype(np.int64)
-    step = bandwidth / 4.0
     centres = angle_deg + np.unique(index) * width_deg
-    reach = max(float(np.abs(across(x, z, c)).max()) for c in centres) + 5.0 * bandwidth
-    edges = np.arange(-reach, reach + step, step)
+    reach = max(float(np.abs(across(x, z, c)).max()) for c in centres)
+    edges, step = _smoothing_grid(reach, bandwidth)
     grid = 0.5 * (edges[1:] + edges[:-1])
-    offsets = np.arange(-4.0 * bandwidth, 4.0 * bandwidth + 0.5 * step, step)
-    kernel = np.exp(-0.5 * (offsets / bandwidth) ** 2)
-    kernel /= kernel.sum()
     out = []
     for k, centre in zip(np.unique(index), centres):
         sel = np.flatnonzero(index == k)
         r = across(x[sel], z[sel], centre)
-        counts = np.convolve(np.histogram(r, edges)[0], kernel, mode="same")
+        counts = _smoothed_histogram(r, edges, step, bandwidth)
         pick = sel[np.linspace(0, sel.size - 1, min(sel.size, max_samples)).round().astype(int)]
         out.append({"angle_deg": float(centre), "share": sel.size / grains,
                     "profile": (grid, counts / (sel.size * step)),
@@ -166,18 +162,30 @@ def attached_removal(x, removed, grains, bandwidth):
     weighted by removal, a histogram smoothed by a Gaussian kernel of `bandwidth` [m],
     so that share x removal x profile is the volume removed per grain per unit x."""
     x, removed = np.asarray(x, float), np.asarray(removed, float)
-    step = bandwidth / 4.0
-    reach = float(np.abs(x).max()) + 5.0 * bandwidth
-    edges = np.arange(-reach, reach + step, step)
-    offsets = np.arange(-4.0 * bandwidth, 4.0 * bandwidth + 0.5 * step, step)
-    kernel = np.exp(-0.5 * (offsets / bandwidth) ** 2)
-    weights = np.convolve(np.histogram(x, edges, weights=removed)[0], kernel / kernel.sum(),
-                          mode="same")
+    edges, step = _smoothing_grid(float(np.abs(x).max()), bandwidth)
+    weights = _smoothed_histogram(x, edges, step, bandwidth, removed)
     total = float(removed.sum())
     return {"share": x.size / grains, "removal_m3": total / x.size,
             "sigma_m": float(np.std(x, ddof=1)) if x.size > 1 else 0.0,
             "profile": (0.5 * (edges[1:] + edges[:-1]),
                         weights / (total * step) if total > 0 else weights)}
+
+
+def _smoothing_grid(reach, bandwidth):
+    """(bin edges, bin width) [m]: bins a quarter of the bandwidth wide, symmetric about
+    0, out to `reach` and five bandwidths beyond."""
+    step = bandwidth / 4.0
+    reach = reach + 5.0 * bandwidth
+    return np.arange(-reach, reach + step, step), step
+
+
+def _smoothed_histogram(values, edges, step, bandwidth, weights=None):
+    """The (weighted) histogram of `values` on `edges` (`step` apart), convolved with a
+    Gaussian kernel of `bandwidth` cut at four bandwidths and normalised to sum 1."""
+    offsets = np.arange(-4.0 * bandwidth, 4.0 * bandwidth + 0.5 * step, step)
+    kernel = np.exp(-0.5 * (offsets / bandwidth) ** 2)
+    kernel /= kernel.sum()
+    return np.convolve(np.histogram(values, edges, weights=weights)[0], kernel, mode="same")
 
 
 def two_sample_ks(a, b):

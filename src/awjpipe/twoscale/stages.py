@@ -400,18 +400,7 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
         depths = [-evolve(grid, m.classes, eta, [t], cfl=st["cfl"],
                           shadowing=st["shadowing"])[0][0] for m in models]
         depths = [np.maximum(d, 0.0) for d in depths]
-        if st["datum"] == "max_depth":
-            angles = [m.angle_deg for m in models]
-            if st["datum_angle"] not in angles:
-                raise ConfigError(f"process.calibration.angle_deg: allowed one of the case's "
-                                  f"angles {angles}, got {st['datum_angle']}")
-            return float(depths[angles.index(st["datum_angle"])].max()), []
-        found = []
-        for i in range(len(depths)):
-            for j in range(i + 1, len(depths)):
-                for xc in crossings(grid.x, depths[i], depths[j], threshold):
-                    found.append((xc, float(np.interp(xc, grid.x, depths[i]))))
-        return (float(np.mean([d for _, d in found])) if found else math.nan), found
+        return datum_value(grid.x, depths, [m.angle_deg for m in models], st, threshold)
 
     t0 = time.perf_counter()
     eta, history = _solve_eta(measure, st["datum_depth"])
@@ -424,6 +413,24 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
               "reading": st["reading"], "footprints": [str(p) for p in footprint_paths]}
     write_json(out_path, result)
     return result
+
+
+def datum_value(x, depths, angles, st, threshold):
+    """(value [m], crossings [(x, depth)]) of the calibration datum (process settings
+    `st`) on the calibration case's section depths [m] at the cells x [m], one per
+    angle [deg]: the mean depth of the profiles' crossings, or the deepest point of the
+    datum's angle."""
+    if st["datum"] == "max_depth":
+        if st["datum_angle"] not in angles:
+            raise ConfigError(f"process.calibration.angle_deg: allowed one of the case's "
+                              f"angles {angles}, got {st['datum_angle']}")
+        return float(depths[angles.index(st["datum_angle"])].max()), []
+    found = []
+    for i in range(len(depths)):
+        for j in range(i + 1, len(depths)):
+            for xc in crossings(x, depths[i], depths[j], threshold):
+                found.append((xc, float(np.interp(xc, x, depths[i]))))
+    return (float(np.mean([d for _, d in found])) if found else math.nan), found
 
 
 def _solve_eta(measure, target, tol=1e-6, iterations=60):
