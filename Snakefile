@@ -45,7 +45,7 @@ localrules: all, sph_3d, speed_vs_error, setup, impact_setup, flow_setup, study_
     claims, throughput, pit_top_view, profiles_by_angle, profiles_by_concentration,
     profiles_in_time, depth_vs_vz, erosion_rate_vs_angle, verification_summary,
     impact_library_figure, impact_table, two_scale_scale, two_scale_erosion_fit,
-    two_scale_summary, study_table, study_figure, study_convergence_figure,
+    two_scale_summary, uncertainty, study_table, study_figure, study_convergence_figure,
     study_two_scale_table, study_two_scale_summary, study_two_scale_figure, benchmarks,
     benchmark_table, benchmark_figure
 

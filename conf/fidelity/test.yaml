@@ -25,5 +25,6 @@ impact_grid:                # the impact library trimmed to the least the law's 
   sequence: {impacts: 2, angles: [90.0], seeds: [1]}
   bootstrap: 20
 footprint_variants: [nozzle]   # the sensitivity table's rows: the nozzle's (the claims' column)
+uncertainty_draws: 3           # over process.uncertainty.draws
 reductions:                # not for results: every stage, in seconds
   test: 10 um spacing, 400 x 60 um block, 0.3 us of impact

@@ -12,7 +12,7 @@ size_seeds: [1]            # the removal ratio is size-free to the digit (JH-2 w
 sequence:                                      # repeated impacts on one patch (rubble flushed between)
   impacts: 6
   angles: [30.0, 60.0, 90.0]
-  seeds: [1]
+  seeds: [1, 2, 3]                             # the steady-state factor's spread (uncertainty)
   patch_width: 16.0                            # grain diameters: wider and deeper than a single
   patch_depth: 8.0                             # impact's patch, so six craters fit in it
   impact_spread: 2.0                           # grain diameters: aim points within +- this

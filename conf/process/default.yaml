@@ -31,6 +31,15 @@ coupling:                  # the sensitivity table's coupled row (twoscale/coupl
                            # the pit becomes the surface of a new flow and new tracks
                            # (1: no coupled row); `snakemake coupling_convergence` runs
                            # twice as many beside it
+uncertainty:               # bootstrap draws carried to the pits and verdicts
+                           # (twoscale/uncertainty.py): the library's seeds, the
+                           # sequences' seeds and the tracked grains drawn with replacement
+  draws: 30                # resampled draws besides the central one (0: none); a claim's
+                           # fraction of draws has a standard error of at most 9 % at 30
+  seed: 1
+  dx_3d_factor: 1.0        # the draws' 3D surface (case B's eroded mass) has cells this many
+                           # times the pipeline's: 2 halves a draw's time and moves case
+                           # B's rates by up to 5 % (docs/two-scale.md, "Uncertainty")
 half_width: 800.0e-6       # m: the surface modelled spans |x| (and |y|) <= this
 cfl: 0.5                   # of the evolution's explicit step
 shadowing: true            # no flux where the surface hides a point from the jet

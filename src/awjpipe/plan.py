@@ -8,6 +8,7 @@ different cases (case A at 1 %, case B at 30 deg and case C) are one run.
 import hashlib
 import itertools
 import json
+import math
 
 from omegaconf import OmegaConf
 
@@ -18,7 +19,7 @@ CASES = ("A", "B", "C", "pit3d")
 DESCRIPTIVE = ("name", "reductions", "dx_3d", "duration_3d")
 # fidelity keys of the two-scale model: no AWJ run reads them
 TWO_SCALE_FIDELITY = ("grain_spacings", "impact_grid", "process_dx", "process_dx_3d", "flow_dx",
-                      "flow_duration", "footprint_variants")
+                      "flow_duration", "footprint_variants", "uncertainty_draws")
 # the fidelity keys the impact and the flow scene read
 IMPACT_FIDELITY = ("dim", "grain_spacings", "wall_layers")
 FLOW_FIDELITY = ("dim", "flow_dx", "flow_duration", "wall_layers")
@@ -93,6 +94,15 @@ def flow_plan(fidelity, awj_runs, refine=1):
         runs.setdefault(fid, {**physics(cfg), "case": {"name": "flow"}})
         of_run[rid] = fid
     return {"runs": runs, "of_run": of_run}
+
+
+DRAWS_PER_PART = 10   # bootstrap draws per job of the uncertainty stage
+
+
+def uncertainty_parts(draws):
+    """How many jobs the uncertainty stage's central draw and `draws` resampled ones
+    take (none without resampled draws)."""
+    return math.ceil((int(draws) + 1) / DRAWS_PER_PART) if int(draws) > 0 else 0
 
 
 def footprint_variants(fidelity):

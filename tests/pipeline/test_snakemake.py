@@ -40,6 +40,15 @@ def test_whole_dag_produces_figures_and_claims(pipeline):
     assert table["eta"].iloc[2] == table["eta"].iloc[0]
     assert table["datum_reached_m"].iloc[2] > 0
     assert table["crossing_separation_m"].notna().all()
+    # the bootstrap draws carried to the verdicts: each claim's fraction of the draws
+    uncertainty = pd.read_csv(out / "test" / "two_scale" / "uncertainty.csv")
+    claim_rows = uncertainty[uncertainty["kind"] == "claim"]
+    assert len(claim_rows) == 9 and (claim_rows["draws"] == 3).all()
+    assert claim_rows["holds_fraction"].between(0, 1).all()
+    assert set(claims["draws_two_scale"]) == {3}
+    assert claims["holds_fraction_two_scale"].between(0, 1).all()
+    eta = uncertainty.set_index("quantity").loc["eta"]
+    assert float(eta["p2_5"]) <= float(eta["median"]) <= float(eta["p97_5"])
     # the report's throughput: each AWJ run of the cases (the 3D run is not in `all`),
     # then the impact library as a whole; the rates are the runs' own measurements
     speed = pd.read_csv(out / "test" / "report" / "throughput.csv")
@@ -184,6 +193,7 @@ def test_editing_the_process_scale_reruns_only_the_two_scale_stages(pipeline):
     assert jobs["calibrate"] == 1 and jobs["evolve"] == 7 and jobs["claims"] == 1
     assert jobs["footprint_variant"] == 1 and jobs["footprint_sensitivity"] == 1
     assert jobs["coupled_evolve"] == 5 and jobs["coupled_point"] == 1   # B's 4 and C's run
+    assert jobs["uncertainty_part"] == 1 and jobs["uncertainty"] == 1
     assert not {"simulate", "impact_run", "profiles", "impact_table", "verify", "flow_run",
                 "track"} & set(jobs)
 
@@ -196,12 +206,15 @@ def test_default_dry_run_lists_every_target(tmp_path):
     jobs = planned_jobs(text)
     assert jobs["simulate"] == 5 and jobs["verify"] == 7 and jobs["setup"] == 5
     # the impact library: 6 angles x 3 speeds x 3 seeds, 2 sizes x 3 angles, 3 sequences
-    assert jobs["impact_run"] == 54 + 6 + 3 and jobs["evolve"] == 7 and jobs["footprint"] == 5
+    # x 3 seeds
+    assert jobs["impact_run"] == 54 + 6 + 9 and jobs["evolve"] == 7 and jobs["footprint"] == 5
     # the tracked footprint: one flow run and one tracking per angle, and the five
     # footprints of the sensitivity table beside the pipeline's
     assert jobs["flow_run"] == 4 and jobs["track"] == 4 and jobs["footprint_variant"] == 5
     # the coupled row: case B's four points and case C's one, each with its later flows
     assert jobs["coupled_evolve"] == 5 and jobs["coupled_point"] == 1
+    # the central bootstrap draw and 30 resampled ones, 10 to a job
+    assert jobs["uncertainty_part"] == 4 and jobs["uncertainty"] == 1
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text
 

@@ -1,4 +1,4 @@
-"""The calibration's solver for eta (awjpipe.twoscale.stages._solve_eta): it meets the
+"""The calibration's solver for eta (awjpipe.twoscale.stages.solve_eta): it meets the
 datum to its tolerance in far fewer evaluations than bisection, also where the datum is
 undefined below some eta (no crossing yet), and it refuses a datum never reached."""
 
@@ -7,7 +7,7 @@ import math
 import pytest
 
 from awjpipe.analysis.stages import InputError
-from awjpipe.twoscale.stages import _solve_eta
+from awjpipe.twoscale.stages import solve_eta
 
 TARGET = 120e-6   # m, the crossing depth of the paper's text
 
@@ -25,7 +25,7 @@ def no_crossing_below(eta):
 
 @pytest.mark.parametrize("measure", [power_law, no_crossing_below])
 def test_eta_meets_the_datum_in_a_few_evaluations(measure):
-    eta, history = _solve_eta(measure, TARGET)
+    eta, history = solve_eta(measure, TARGET)
     assert measure(eta)[0] == pytest.approx(TARGET, rel=1e-6)
     # the bracket (factors of 10 from 1e-9) takes up to 5 here; bisection then took 21
     assert len(history) <= 14, history
@@ -33,4 +33,4 @@ def test_eta_meets_the_datum_in_a_few_evaluations(measure):
 
 def test_a_datum_never_reached_is_refused():
     with pytest.raises(InputError, match="not reached"):
-        _solve_eta(lambda eta: (math.nan, []), TARGET)
+        solve_eta(lambda eta: (math.nan, []), TARGET)

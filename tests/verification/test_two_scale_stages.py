@@ -6,6 +6,7 @@ import json
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 from omegaconf import OmegaConf
@@ -193,3 +194,29 @@ def test_the_tracked_footprint_without_water_removes_as_the_nozzle_footprint(cha
                                ham_n.removal(np.array([30.0, 60.0, 90.0])), rtol=1e-12)
     assert removed["tracked"][0] == pytest.approx(removed["nozzle"][0], rel=0.01)
     np.testing.assert_allclose(depth["tracked"], depth["nozzle"], rtol=0.03)
+
+
+def test_the_uncertainty_stages_central_draw_reproduces_the_chain(chain, tmp_path):
+    """Draw 0 of the bootstrap (twoscale/uncertainty.py) resamples nothing: through the
+    dose shortcut (one section per jet under eta = 1, each case evolved on from a kept
+    dose) it meets the calibration's eta and the evolved pits."""
+    from awjpipe.twoscale.uncertainty import part_stage
+    fps = {key: chain["root"] / f"fp_{key[0]:g}_{key[1]:g}.nc" for key in chain["profiles"]}
+    runs = {key: fps[key].stem for key in fps}
+    case_runs = {"A": [runs[(30.0, 0.01)], runs[(30.0, 0.03)]],
+                 "B": [runs[(a, 0.01)] for a in (30.0, 45.0, 60.0, 90.0)],
+                 "C": [runs[(30.0, 0.01)]]}
+    cfg = chain["cfg"]
+    rows = part_stage(0, 1, chain["table"], list(fps.values()), chain["cal"], cfg["process"],
+                      cfg["fidelity"], cfg["analysis"], case_runs, tmp_path / "part_0.csv")
+    central = rows[0]
+    assert central["draw"] == 0 and len(rows) == 2
+    # the same datum to the solver's 1e-6, the steps landing elsewhere (measured 3e-6)
+    assert central["eta"] == pytest.approx(json.loads(chain["cal"].read_text())["eta"], rel=1e-4)
+    for (angle, conc), path in chain["profiles"].items():
+        ds = read_dataset(path)
+        case = "A" if conc == 0.03 else "B"
+        for key in ("max_depth", "width"):
+            assert central[f"{case}_{angle:g}deg_c{conc:g}_{key}_m"] == pytest.approx(
+                float(ds[f"{key}_two_scale"].values[-1]), rel=1e-4), (angle, conc, key)
+    assert pd.read_csv(tmp_path / "part_0.csv")["draw"].tolist() == [0, 1]

@@ -69,6 +69,7 @@ rule claims:
         **({f"nozzle_{case.lower()}": f"{TWO}/sensitivity/nozzle/cases/{case}/scaled.nc"
             for case in "ABC"} | {"nozzle_fit": f"{TWO}/sensitivity/nozzle/analysis/erosion_fit.nc"}
            if "nozzle" in VARIANTS else {}),
+        **({"uncertainty": f"{TWO}/uncertainty.csv"} if UNCERTAINTY_PARTS else {}),
         code="src/awjpipe/analysis/claims.py",
     output:
         csv=report(f"{OUT}/report/claims.csv", caption="../report/claims.rst",

@@ -7,7 +7,7 @@ from pathlib import Path
 from awjpipe.cost import describe, estimate, threads_for
 from awjpipe.io.atomic import timing_path
 from awjpipe.plan import (awj_numerics_overrides, flow_plan, footprint_variants, plan,
-                          study_fidelity, study_plan, two_scale_study_plan)
+                          study_fidelity, study_plan, two_scale_study_plan, uncertainty_parts)
 
 # A run depends on the SPH core, the materials, the I/O, the compile flags (jit.py) and
 # its own scene's modules, so a change to one verification scene reruns that scene alone.
@@ -88,6 +88,14 @@ def flow_dir(run):
 COUPLING_STAGES = int((PROCESS.get("coupling") or {}).get("stages", 1))
 # the sensitivity table's coupled row, where the footprint is tracked and coupled
 COUPLED = PROCESS["footprint"]["source"] == "tracked" and COUPLING_STAGES > 1
+
+
+# the bootstrap draws carried to the verdicts (twoscale/uncertainty.py), the fidelity's
+# number where it names one
+_DRAWS = _COMPOSED["fidelity"].get("uncertainty_draws")
+UNCERTAINTY_DRAWS = int(_DRAWS if _DRAWS is not None
+                        else (PROCESS.get("uncertainty") or {}).get("draws", 0))
+UNCERTAINTY_PARTS = uncertainty_parts(UNCERTAINTY_DRAWS)
 
 
 def coupled_profiles(stages, case):

@@ -376,3 +376,46 @@ rule flow_resolution:
         "../envs/awjpipe.yaml"
     script:
         "../scripts/flow_resolution.py"
+
+
+rule uncertainty_part:
+    input:
+        table=f"{TWO}/impact_table.nc",
+        footprints=[f"{TWO}/footprints/{run}.nc" for run in sorted({r for case in "ABC"
+                                                                    for r in case_runs(case)})],
+        calibration=f"{TWO}/calibration.json",
+        code=TWO_SCALE_CODE + ANALYSIS_CODE + ["src/awjpipe/analysis/claims.py"],
+    output:
+        f"{TWO}/uncertainty/part_{{part}}.csv",
+        f"{TWO}/uncertainty/part_{{part}}.timing.json",
+    wildcard_constraints:
+        part=r"\d+",
+    params:
+        draws=UNCERTAINTY_DRAWS,
+        process=PROCESS,
+        fidelity=PROCESS_CELLS,
+        analysis=ANALYSIS,
+        case_runs={case: case_runs(case) for case in "ABC"},
+    threads: 1
+    log:
+        f"{TWO}/logs/uncertainty/part_{{part}}.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/uncertainty_part.py"
+
+
+rule uncertainty:
+    input:
+        parts=[f"{TWO}/uncertainty/part_{k}.csv" for k in range(UNCERTAINTY_PARTS)],
+        code=TWO_SCALE_CODE,
+    output:
+        draws=f"{TWO}/uncertainty/draws.csv",
+        summary=report(f"{TWO}/uncertainty.csv", caption="../report/uncertainty.rst",
+                       category="Two-scale model"),
+    log:
+        f"{TWO}/logs/uncertainty/summary.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/uncertainty.py"

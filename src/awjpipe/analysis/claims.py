@@ -162,6 +162,24 @@ def _crossing_row(b, criterion, tolerance=0.25):
     return _row(claim, holds, text + f"; tolerance {tolerance:.0%} of depth and separation")
 
 
+def with_fractions(table, fractions, column="two_scale"):
+    """The table with, for one column's model, the fraction of bootstrap draws in which
+    each claim holds and the number of draws ({claim: (fraction, draws)})."""
+    table = table.copy()
+    table[f"holds_fraction_{column}"] = [fractions[c][0] if c in fractions else np.nan
+                                         for c in table["claim"]]
+    table[f"draws_{column}"] = [fractions[c][1] if c in fractions else 0 for c in table["claim"]]
+    return table
+
+
+def _cell(r, column):
+    text = r[f"verdict_{column}"]
+    if f"holds_fraction_{column}" in r and r[f"draws_{column}"] > 0:
+        text += (f" (holds in {100 * r[f'holds_fraction_{column}']:.0f} % of "
+                 f"{r[f'draws_{column}']} draws)")
+    return f"{text}: {r[f'measured_{column}']}"
+
+
 def write_claims(table, csv_path, rst_path):
     with atomic_path(csv_path) as tmp:
         table.to_csv(tmp, index=False)
@@ -171,7 +189,7 @@ def write_claims(table, csv_path, rst_path):
     lines += [f"     - {c}" for c in columns]
     for _, r in table.iterrows():
         lines.append(f"   * - {r['claim']}")
-        lines += [f"     - {r[f'verdict_{c}']}: {r[f'measured_{c}']}" for c in columns]
+        lines += [f"     - {_cell(r, c)}" for c in columns]
     with atomic_path(rst_path) as tmp:
         tmp.write_text("\n".join(lines) + "\n")
     return json.loads(table.to_json(orient="records"))

@@ -30,6 +30,7 @@ class FidelitySchema:
     impact_grid: Dict[str, Any] = field(default_factory=dict)   # over conf/impact's grid
     # the rows of process.sensitivity this fidelity runs (None: all)
     footprint_variants: Optional[List[str]] = None
+    uncertainty_draws: Optional[int] = None   # over process.uncertainty.draws (None: that)
     process_dx: float = MISSING     # m, cells of the two-scale surface's section
     process_dx_3d: float = MISSING  # m, cells of its 3D surface
     flow_dx: float = MISSING        # m, spacing of the water-only flow runs (scene flow)

@@ -158,30 +158,48 @@ def table_stage(points, run_paths, settings, out_path):
     return ds
 
 
+def sequence_factor(first, steady, differs):
+    """steady / first of one sequence angle from its seeds' first and steady removals
+    (arrays over seeds), or 1 where no seed's steady state differs from its first
+    impact (`steady_state`) or nothing was removed at first."""
+    f0, fs = float(np.mean(first)), float(np.mean(steady))
+    return fs / f0 if bool(np.any(differs)) and f0 > 0 else 1.0
+
+
 def _sequence_factors(sequences):
     angles, factors, rows = [], [], []
     for angle in sorted(sequences):
-        first, steady, se, differs, per = zip(*[steady_state(np.array(f))
-                                                for f in sequences[angle]])
-        f0, fs = float(np.mean(first)), float(np.mean(steady))
-        use = any(differs) and f0 > 0
+        first, steady, se, differs, per = (np.array(v) for v in zip(
+            *[steady_state(np.array(f)) for f in sequences[angle]]))
         angles.append(angle)
-        factors.append(fs / f0 if use else 1.0)
-        rows.append((angle, np.mean(per, axis=0), f0, fs, float(np.mean(se)), use))
+        factors.append(sequence_factor(first, steady, differs))
+        rows.append((angle, per, first, steady, float(np.mean(se)), differs, factors[-1] != 1.0))
     if not rows:
         return [], [], xr.Dataset()
-    n = min(len(r[1]) for r in rows)
+    n = min(r[1].shape[1] for r in rows)
+    n_seed = min(len(r[2]) for r in rows)
     ds = xr.Dataset(coords={"sequence_angle": ("sequence_angle", [r[0] for r in rows],
                                                {"units": "deg"}),
-                            "impact_k": ("impact_k", np.arange(1, n + 1))})
-    ds["sequence_removal"] = (("sequence_angle", "impact_k"), np.array([r[1][:n] for r in rows]),
+                            "impact_k": ("impact_k", np.arange(1, n + 1)),
+                            "sequence_seed": ("sequence_seed", np.arange(n_seed))})
+    ds["sequence_removal"] = (("sequence_angle", "impact_k"),
+                              np.array([r[1][:, :n].mean(axis=0) for r in rows]),
                               {"units": "1", "long_name": "rubble flushed after impact k / "
-                               "grain cross-section"})
-    ds["sequence_first"] = ("sequence_angle", [r[2] for r in rows], {"units": "1"})
-    ds["sequence_steady"] = ("sequence_angle", [r[3] for r in rows], {"units": "1",
-                             "long_name": "mean removal over the second half of the sequence"})
+                               "grain cross-section, mean over seeds"})
+    ds["sequence_first"] = ("sequence_angle", [float(np.mean(r[2])) for r in rows],
+                            {"units": "1"})
+    ds["sequence_steady"] = ("sequence_angle", [float(np.mean(r[3])) for r in rows],
+                             {"units": "1", "long_name": "mean removal over the second half of "
+                              "the sequence"})
     ds["sequence_steady_se"] = ("sequence_angle", [r[4] for r in rows], {"units": "1"})
-    ds["sequence_factor_applied"] = ("sequence_angle", [int(r[5]) for r in rows], {"units": "1"})
+    ds["sequence_factor_applied"] = ("sequence_angle", [int(r[6]) for r in rows], {"units": "1"})
+    # each seed's, so the uncertainty stage can resample them (twoscale/uncertainty.py)
+    for key, k, unit, name in (("first", 2, "1", "first impact's removal"),
+                               ("steady", 3, "1", "steady-state removal"),
+                               ("differs", 5, "1", "steady state differs from the first")):
+        ds[f"sequence_{key}_by_seed"] = (("sequence_angle", "sequence_seed"),
+                                         np.array([r[k][:n_seed] for r in rows], float),
+                                         {"units": unit, "long_name": f"{name}, per seed"})
     return angles, factors, ds
 
 

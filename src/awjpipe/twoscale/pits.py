@@ -101,22 +101,42 @@ def pit_profiles(fp, models, starts, eta, times, st, fidelity, analysis_cfg, cas
     `model_at` builds them for the section, one by one, where they depend on the pit,
     and fills `models`) and write the profiles (netCDF, CSV) and their wall times (with
     `timing`'s)."""
-    an = analysis_settings(analysis_cfg)
     dx = number(fidelity, "process_dx", "fidelity", low=0, low_open=True)
     grid = section_grid(st, dx)
     t0 = time.perf_counter()
     heights, diag = evolve_stages(grid, model_at or (lambda j, h: models[j]), starts, eta,
                                   times, st)
     wall_section = time.perf_counter() - t0
-    model = models[0]
-    surface = None
+    surface3, wall_3d = None, 0.0
     if st["surface_3d"]:
         dx3 = number(fidelity, "process_dx_3d", "fidelity", low=0, low_open=True)
-        grid3 = surface_grid(grid.x, heights[-1], model.sigma, dx3)
+        grid3 = surface_grid(grid.x, heights[-1], models[0].sigma, dx3)
         t0 = time.perf_counter()
-        surface, diag3 = evolve_stages(grid3, lambda j, h: models[j], starts, eta, times, st)
+        surface3 = (grid3, dx3, *evolve_stages(grid3, lambda j, h: models[j], starts, eta,
+                                               times, st))
         wall_3d = time.perf_counter() - t0
-    x = grid.x
+    ds, table_df = profiles_dataset(fp, models[0], grid.x, dx, heights, diag, surface3, eta,
+                                    times, st, analysis_cfg, case, attrs)
+    write_profiles(ds, table_df, nc_path, csv_path)
+    write_json(timing_path(nc_path), {"wall_time_section_s": wall_section,
+                                      "wall_time_3d_s": wall_3d, **(timing or {})})
+    return ds
+
+
+def write_profiles(ds, table_df, nc_path, csv_path):
+    with atomic_path(nc_path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
+    with atomic_path(csv_path) as tmp:
+        table_df.assign(time_experiment=ds["time"].values).to_csv(tmp, index=False)
+
+
+def profiles_dataset(fp, model, x, dx, heights, diag, surface3, eta, times, st, analysis_cfg,
+                     case, attrs=None):
+    """(profiles dataset, its metrics table) of evolved section heights [m] at the cells x
+    (spacing dx [m]) and `times` [s] under the footprint dataset fp and its first
+    Process `model`; surface3: (3D grid, its spacing [m], heights, diagnostics) or None."""
+    an = analysis_settings(analysis_cfg)
+    grid3, dx3, surface, diag3 = surface3 if surface3 is not None else (None, None, None, None)
     rows = []
     for k, h in enumerate(heights):
         depth = np.maximum(-h, 0.0)
@@ -176,11 +196,4 @@ def pit_profiles(fp, models, starts, eta, times, st, fidelity, analysis_cfg, cas
         reaches_bond_coat=int(float(table_df["max_depth"].max()) > st["coating_thickness"]),
         steps_3d=diag3["steps"] if surface is not None else 0,
         analysis_config=json.dumps(dict(analysis_cfg), default=str), **(attrs or {}))
-    with atomic_path(nc_path) as tmp:
-        ds.to_netcdf(tmp, engine="h5netcdf")
-    with atomic_path(csv_path) as tmp:
-        table_df.assign(time_experiment=times).to_csv(tmp, index=False)
-    write_json(timing_path(nc_path), {"wall_time_section_s": wall_section,
-                                      "wall_time_3d_s": wall_3d if surface is not None else 0.0,
-                                      **(timing or {})})
-    return ds
+    return ds, table_df

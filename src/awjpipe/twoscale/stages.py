@@ -40,8 +40,8 @@ from awjpipe.twoscale.tracking import (DRAG_LAWS, INJECTIONS, STOP_REASONS, Flow
 MODEL = "two_scale"
 SOURCES = ("nozzle", "sph", "tracked")
 DATUMS = ("crossing_depth", "max_depth")
-PROCESS_KEYS = {"footprint", "tracking", "coupling", "sensitivity", "half_width", "cfl",
-                "shadowing", "surface_3d", "coating_thickness", "calibration"}
+PROCESS_KEYS = {"footprint", "tracking", "coupling", "sensitivity", "uncertainty", "half_width",
+                "cfl", "shadowing", "surface_3d", "coating_thickness", "calibration"}
 
 
 def process_settings(cfg):
@@ -57,6 +57,7 @@ def process_settings(cfg):
            **({"tracking": tracking_settings(cfg["tracking"])} if "tracking" in cfg else {}),
            "coupling_stages": integer(coupling, "stages", "process.coupling", low=1, high=32,
                                       default=1),
+           "uncertainty": uncertainty_settings(cfg.get("uncertainty")),
            "half_width": number(cfg, "half_width", "process", low=0, low_open=True),
            "cfl": number(cfg, "cfl", "process", low=0, high=1, low_open=True),
            "shadowing": bool(cfg.get("shadowing", True)),
@@ -82,6 +83,16 @@ def footprint_settings(cfg):
             "min_arrivals": integer(fp, "min_arrivals", "process.footprint", low=2),
             "class_width": number(fp, "class_width_deg", "process.footprint", low=0.1,
                                   high=45.0)}
+
+
+def uncertainty_settings(cfg):
+    """Validated process.uncertainty settings (twoscale/uncertainty.py)."""
+    un = dict(cfg or {})
+    pre = "process.uncertainty"
+    known_keys(un, {"draws", "seed", "dx_3d_factor"}, pre)
+    return {"draws": integer(un, "draws", pre, low=0, high=100000, default=0),
+            "seed": integer(un, "seed", pre, low=0, high=2**63 - 1, default=1),
+            "dx_3d_factor": number(un, "dx_3d_factor", pre, low=1, high=8, default=1.0)}
 
 
 TRACKING_KEYS = {"grains", "seed", "drag", "fluid_acceleration", "median_diameter_m",
@@ -261,7 +272,8 @@ STRIKE_VARIABLES = {"x": {"units": "m", "long_name": "contact point x"},
                     "vz": {"units": "m/s", "long_name": "velocity before the strike, z"},
                     "alpha": {"units": "deg", "long_name": "incidence from the local surface"},
                     "volume": {"units": "m^3", "long_name": "the striking grain's volume"},
-                    "order": {"units": "1", "long_name": "the grain's n-th strike"}}
+                    "order": {"units": "1", "long_name": "the grain's n-th strike"},
+                    "grain": {"units": "1", "long_name": "the striking grain's index"}}
 
 
 def tracked_footprint(strikes):
@@ -283,7 +295,8 @@ def tracked_footprint(strikes):
                         "vx": strikes["vx"].values, "vz": strikes["vz"].values,
                         "alpha": strikes["alpha"].values,
                         "volume": volume[strikes["strike_grain"].values],
-                        "order": strikes["order"].values},
+                        "order": strikes["order"].values,
+                        "grain": strikes["strike_grain"].values},
             "tracked_grains": int(a["grains"]),
             "tracked_mean_grain_volume_m3": float(a["mean_grain_volume_m3"]),
             "tracked_max_change": float(a["convergence_max_change"]),
@@ -318,10 +331,11 @@ class Process:
     coating_density: float
 
 
-def process_model(fp, table, st):
+def process_model(fp, table, st, law=None):
     """Process (grain flux, removal per grain in m^3, ...) of one footprint dataset: one
-    class along the jet (nozzle, sph), or the tracked strikes' classes by direction."""
-    law, diameter = removal_law(table)
+    class along the jet (nozzle, sph), or the tracked strikes' classes by direction.
+    The removal law is the impact table's, or `law` ((RemovalLaw, grain diameter [m]))."""
+    law, diameter = law or removal_law(table)
     mass_flow = fp.attrs[f"abrasive_mass_flow_{st['reading']}_kg_s"]
     rho_p = fp.attrs["abrasive_density_kg_m3"]
     if "strike_x" not in fp:
@@ -403,7 +417,7 @@ def calibrate_stage(footprint_paths, table, process_cfg, fidelity, analysis_cfg,
         return datum_value(grid.x, depths, [m.angle_deg for m in models], st, threshold)
 
     t0 = time.perf_counter()
-    eta, history = _solve_eta(measure, st["datum_depth"])
+    eta, history = solve_eta(measure, st["datum_depth"])
     value, found = measure(eta)
     result = {"eta": eta, "datum": st["datum"], "datum_depth_m": st["datum_depth"],
               "datum_time_s": t, "datum_source": st["datum_source"], "achieved_m": value,
@@ -433,15 +447,16 @@ def datum_value(x, depths, angles, st, threshold):
     return (float(np.mean([d for _, d in found])) if found else math.nan), found
 
 
-def _solve_eta(measure, target, tol=1e-6, iterations=60):
+def solve_eta(measure, target, tol=1e-6, iterations=60, start=1e-9, factor=10.0):
     """eta with measure(eta) = target to `tol` (relative), the datum growing with eta
     (deeper pits everywhere): a bracket in log eta, then the Illinois method (regula
     falsi that halves the residual of an end kept twice in a row: Dowell and Jarratt,
     BIT 11, 1971) on log measure against log eta. The datum is close to a power of eta,
     so a few steps do what bisection took 21 for; while the lower end's value is
-    undefined (no crossing yet) the step bisects."""
+    undefined (no crossing yet) the step bisects. The bracket starts at `start` and
+    grows by `factor`."""
     lo, hi = 1e-16, None
-    eta, history = 1e-9, []
+    eta, history = start, []
     f_lo = math.nan   # log(measure / target) at lo, weighted by the Illinois halvings
     for _ in range(40):
         value = measure(eta)[0]
@@ -450,7 +465,7 @@ def _solve_eta(measure, target, tol=1e-6, iterations=60):
             hi, f_hi = eta, math.log(value / target)
             break
         lo, f_lo = eta, _log_ratio(value, target)
-        eta *= 10.0
+        eta *= factor
     if hi is None:
         raise InputError(f"calibration: the datum ({target * 1e6:g} um) is not reached for eta "
                          f"up to {eta:.3g} (no crossing of the calibration case's profiles?)")
