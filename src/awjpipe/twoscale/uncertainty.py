@@ -149,21 +149,20 @@ class Dose:
 def draw_stage(draw, inputs, work_dir):
     """One draw's row: eta, every case run's final depth and width, case B's rates, the
     footprint metrics and each claim's verdict (`holds: <claim>`), from its files under
-    work_dir. `inputs`: the stage's settings and data (`_inputs`)."""
+    work_dir. `inputs`: the stage's settings and data (`part_stage`)."""
     st, an = inputs["st"], analysis_settings(inputs["analysis"])
     rng = None if draw == 0 else np.random.default_rng([inputs["seed"], draw])
     law, diameter, factor = draw_law(inputs["table"], rng)
     footprints = draw_footprints(inputs["footprints"], rng)
     reading = f"abrasive_mass_flow_{st['reading']}_kg_s"
     grid = section_grid(st, inputs["dx"])
+    first = 0.2 * inputs["eta"] * min(min(case_times(inputs["analysis"], c)) for c in CASES)
     models, doses, of_run = {}, {}, {}
     for run in sorted(footprints):   # one model and one section per jet
         fp = footprints[run]
         key = (float(fp.attrs["angle_deg"]), fp.attrs.get("tracked_flow", run))
         if key not in models:
             models[key] = (run, process_model(fp, None, st, law=(law, diameter)))
-            first = 0.2 * inputs["eta"] * min(min(case_times(inputs["analysis"], c))
-                                               for c in CASES)
             doses[key] = Dose(grid, models[key][1].classes, st, first)
         ref, model = models[key]
         mu = fp.attrs[reading] / footprints[ref].attrs[reading]
