@@ -159,11 +159,13 @@ def table_stage(points, run_paths, settings, out_path):
 
 
 def sequence_factor(first, steady, differs):
-    """steady / first of one sequence angle from its seeds' first and steady removals
-    (arrays over seeds), or 1 where no seed's steady state differs from its first
-    impact (`steady_state`) or nothing was removed at first."""
+    """(factor, applied) of one sequence angle from its seeds' first and steady
+    removals (arrays over seeds): steady / first, or 1 (not applied) where no seed's
+    steady state differs from its first impact (`steady_state`) or nothing was removed
+    at first."""
     f0, fs = float(np.mean(first)), float(np.mean(steady))
-    return fs / f0 if bool(np.any(differs)) and f0 > 0 else 1.0
+    applied = bool(np.any(differs)) and f0 > 0
+    return (fs / f0 if applied else 1.0), applied
 
 
 def _sequence_factors(sequences):
@@ -171,9 +173,10 @@ def _sequence_factors(sequences):
     for angle in sorted(sequences):
         first, steady, se, differs, per = (np.array(v) for v in zip(
             *[steady_state(np.array(f)) for f in sequences[angle]]))
+        factor, applied = sequence_factor(first, steady, differs)
         angles.append(angle)
-        factors.append(sequence_factor(first, steady, differs))
-        rows.append((angle, per, first, steady, float(np.mean(se)), differs, factors[-1] != 1.0))
+        factors.append(factor)
+        rows.append((angle, per, first, steady, float(np.mean(se)), differs, applied))
     if not rows:
         return [], [], xr.Dataset()
     n = min(r[1].shape[1] for r in rows)

@@ -76,7 +76,7 @@ def draw_law(table, rng=None):
         factors = []
         for i in range(first.shape[0]):
             pick = np.arange(n) if rng is None else rng.integers(0, n, n)
-            factors.append(sequence_factor(first[i, pick], steady[i, pick], differs[i, pick]))
+            factors.append(sequence_factor(first[i, pick], steady[i, pick], differs[i, pick])[0])
         factor = np.interp(angles, table["sequence_angle"].values, factors)
     means = (ratio * factor[:, None, None]).mean(axis=-1)
     v_ref = float(table.attrs["v_ref_m_s"])
