@@ -114,9 +114,7 @@ def draw_footprints(footprints, rng=None):
 class Dose:
     """A section evolved under eta = 1 (`evolve`) from flat, kept at doses [s] (eta x
     time) on a geometric grid from `first`; the section at a dose is evolved on from
-    the last kept dose below it. (Linear interpolation between kept doses is not
-    enough: at 30 deg the deepest point moves, and interpolating two profiles whose
-    bottoms lie at different x made a pit 1.2 % too shallow.)"""
+    the last kept dose below it, not interpolated between kept doses (decision 0003)."""
 
     def __init__(self, grid, classes, st, first):
         self.grid, self.classes, self.st, self.first = grid, classes, st, first
