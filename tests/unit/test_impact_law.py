@@ -64,6 +64,26 @@ def test_table_law_interpolates_and_vanishes_at_grazing_incidence():
     assert law(90.0, 720.0) == pytest.approx(values[5, 2] * 4.0)
 
 
+
+def test_table_law_on_arrays_is_the_law_at_each_point():
+    """The compiled table (`_table_law`) on broadcast arrays, at every point as the
+    scalar calls of the documented interpolation; one speed tabulated: linear in angle
+    only, scaled off that speed by the fitted exponent."""
+    values = np.arange(1.0, 19.0).reshape(6, 3)
+    law = RemovalLaw("table", (0.0, 2.0, 1.0), 300.0, ANGLES, SPEEDS, values)
+    alpha = np.array([[-3.0, 0.0, 22.5, 90.0, 120.0]]).T      # clipped to [0, 90]
+    speed = np.array([200.0, 240.0, 330.0, 400.0])
+    grid = law(alpha, speed)
+    assert grid.shape == (5, 4)
+    for i, a in enumerate(alpha[:, 0]):
+        for j, v in enumerate(speed):
+            assert grid[i, j] == law(float(a), float(v))
+    assert grid[2, 2] == pytest.approx(0.5 * (0.5 * (values[0, 1] + values[0, 2])
+                                              + 0.5 * (values[1, 1] + values[1, 2])))
+    one = RemovalLaw("table", (0.0, 2.0, 1.0), 300.0, ANGLES, SPEEDS[1:2], values[:, 1:2])
+    assert one(52.5, 300.0) == pytest.approx(0.5 * (values[2, 1] + values[3, 1]))
+    assert one(52.5, 150.0) == pytest.approx(0.5 * (values[2, 1] + values[3, 1]) / 4.0)
+
 def test_abrasive_mass_flow_readings():
     area = math.pi * (200e-6) ** 2 / 4.0
     number = abrasive_mass_flow(0.01, "number", 300.0, 200e-6, 3420.0, 1000.0)

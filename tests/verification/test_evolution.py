@@ -240,3 +240,58 @@ def test_shadow_mask_of_a_jet_from_minus_x_is_the_mirror_image():
     x = np.linspace(-1.0, 1.0, 41)
     h = -np.maximum(0.0, 0.5 - np.abs(x)) * 2.0          # a V pit
     np.testing.assert_array_equal(shadow_mask(x, h, 150.0), shadow_mask(x, h, 30.0)[::-1])
+
+
+def _stack_of_every_kind():
+    """Classes of each kind `Jet.flux` knows, from both sides and straight down."""
+    r = np.linspace(-2.0, 2.0, 81)
+    density = np.exp(-0.5 * (r - 0.3) ** 2 / 0.4) / math.sqrt(2.0 * math.pi * 0.4)
+    jets = [Jet(30.0, 2.0, 0.5, 0.2), Jet(60.0, 1.5, 0.4, -0.1, sigma_y=0.7),
+            Jet(150.0, 1.0, 0.6, 0.0, sigma_y=0.5, profile=(r, density)),
+            Jet(90.0, 0.5, 0.3, profile=(r, density)), Jet(45.0, 0.2, math.inf)]
+    return [(j, Hamiltonian(brittle(v90=1.0), j.angle_deg)) for j in jets]
+
+
+@pytest.mark.parametrize("three_d", [False, True])
+@pytest.mark.parametrize("shadowing", [False, True])
+def test_stacked_arrivals_are_each_jets_flux_and_shadow(three_d, shadowing):
+    """The compiled pass of the class stack gives each class eta q chi as `Jet.flux`
+    and `shadow_mask` do, on a bumpy surface that shadows, with a mask."""
+    from awjpipe.twoscale.evolution import ClassStack, _shadow
+    classes = _stack_of_every_kind()
+    x = np.linspace(-3.0, 3.0, 61)
+    grid = Grid(x, np.linspace(-2.0, 2.0, 21)) if three_d else Grid(x)
+    shape = (x.size, grid.y.size) if three_d else x.shape
+    X = x[:, None] * np.ones(shape) if three_d else x
+    Y = np.ones(shape) * grid.y[None, :] if three_d else None
+    h = -0.8 * np.exp(-X**2) + 0.1 * np.sin(3.0 * X) + (0.05 * Y if three_d else 0.0)
+    mask = (np.abs(X) < 2.5).astype(float)
+    q = ClassStack(classes).arriving(grid, X, h, Y, 0.7, mask, shadowing)
+    for k, (jet, _) in enumerate(classes):
+        expected = 0.7 * jet.flux(X, h, Y) * mask
+        if shadowing:
+            expected = expected * _shadow(grid, h, jet.angle_deg, not three_d)
+        np.testing.assert_allclose(q[k], expected, rtol=1e-13, atol=1e-300)
+    if shadowing:   # the bumps hide some cells from the inclined classes
+        assert (q[0] == 0.0).sum() > (mask == 0.0).sum()
+
+
+def test_eno2_slopes_are_exact_on_a_quadratic_and_flat_at_a_kink():
+    """Second-order ENO (`_slopes_eno2`): both one-sided slopes of a quadratic are its
+    derivative inside; across a kink minmod takes no correction (the one-sided
+    differences), so the slopes stay monotone."""
+    from awjpipe.twoscale.evolution import _slopes_eno2
+    x = np.linspace(-1.0, 1.0, 21)
+    dx = x[1] - x[0]
+    h = np.outer(3.0 * x**2 - x, np.ones(5))
+    for axis, field in ((0, h), (1, h.T)):
+        back, fwd = _slopes_eno2(field, dx, axis)
+        inner = (slice(2, -2), slice(None)) if axis == 0 else (slice(None), slice(2, -2))
+        exact = np.outer(6.0 * x - 1.0, np.ones(5))
+        exact = exact if axis == 0 else exact.T
+        np.testing.assert_allclose(back[inner], exact[inner], atol=1e-12)
+        np.testing.assert_allclose(fwd[inner], exact[inner], atol=1e-12)
+    kink = np.abs(x)[:, None] * np.ones((1, 3))
+    back, fwd = _slopes_eno2(kink, dx, 0)
+    centre = x.size // 2
+    assert back[centre, 0] == pytest.approx(-1.0) and fwd[centre, 0] == pytest.approx(1.0)

@@ -176,9 +176,7 @@ def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=Tru
     cell = dx if section else dx * dy
     for t_out in times:
         while t < t_out * (1 - 1e-12):
-            q = source.flux(X, h, Y, eta, weight)
-            if shadowing:
-                q = q * source.shadow(grid, h, section)
+            q = source.arriving(grid, X, h, Y, eta, weight, shadowing)
             if section:
                 rate = source.rate(q, _slopes(h, dx, 0))
                 speed = source.speed(q, dx)
@@ -209,11 +207,10 @@ class OneClass:
     def __init__(self, jet, hamiltonian):
         self.jet, self.ham = jet, hamiltonian
 
-    def flux(self, X, h, Y, eta, weight):
-        return eta * self.jet.flux(X, h, Y) * weight
-
-    def shadow(self, grid, h, section):
-        return _shadow(grid, h, self.jet.angle_deg, section)
+    def arriving(self, grid, X, h, Y, eta, weight, shadowing):
+        """eta q chi: the grains per m^2 per s normal to the jet that reach each cell."""
+        q = eta * self.jet.flux(X, h, Y) * weight
+        return q * _shadow(grid, h, self.jet.angle_deg, grid.y is None) if shadowing else q
 
     def rate(self, q, slopes):
         """q G: Engquist-Osher on (backward, forward) slopes in 1D, Lax-Friedrichs on
@@ -231,12 +228,13 @@ class OneClass:
 
 class ClassStack:
     """Several classes of `evolve` at once, their fields stacked along a first axis: the
-    same G per class (V(alpha) from a table on a 0.01 deg grid, linear between), so a
-    step costs a few array operations whatever the number of classes (the fluxes are
-    each class's own); the CFL bound is the largest over the cells of the classes'
-    summed bounds."""
+    same G per class (V(alpha) from a table on a 0.01 deg grid, linear between), in
+    compiled passes over the classes and cells (the fluxes and shadows are each
+    class's own, as `Jet.flux` and `shadow_mask`); the CFL bound is the largest over
+    the cells of the classes' summed bounds."""
 
     ALPHA_STEP = 0.01   # deg
+    UNIFORM, GAUSSIAN, PROFILE = 0, 1, 2
 
     def __init__(self, classes):
         self.jets, hams = zip(*classes)
@@ -250,40 +248,61 @@ class ClassStack:
         self.bound_x = np.array([h.bound_x for h in hams])
         self.bound_x_2d = np.array([h.bound_x_2d for h in hams])
         self.bound_y = np.array([h.bound_y for h in hams])
+        self._flux_tables()
 
-    def _col(self, v, ndim):
-        return v.reshape((-1,) + (1,) * ndim)
+    def _flux_tables(self):
+        """Each class's `Jet.flux` as numbers for `_stacked_arrivals`: its kind, the
+        factor before the in-plane shape, the across width (0: round), the profile
+        padded to the longest, and its shadow's ray (0: none, 1: from +x, -1: from -x)."""
+        n = len(self.jets)
+        longest = max([len(j.profile[0]) for j in self.jets if j.profile is not None] or [1])
+        self.kind = np.zeros(n, np.int64)
+        self.factor, self.sigma, self.sigma_y = np.zeros(n), np.ones(n), np.zeros(n)
+        self.offset = np.array([j.offset for j in self.jets], float)
+        self.cx = np.array([j.direction[0] for j in self.jets])
+        self.cz = np.array([j.direction[1] for j in self.jets])
+        self.profile_r, self.profile_d = np.zeros((n, longest)), np.zeros((n, longest))
+        self.profile_n = np.zeros(n, np.int64)
+        self.ray, self.ray_tan = np.zeros(n, np.int64), np.zeros(n)
+        for k, j in enumerate(self.jets):
+            if not math.isfinite(j.sigma):
+                self.kind[k], self.factor[k] = self.UNIFORM, j.rate
+            elif j.profile is not None:
+                sigma_y = j.sigma if j.sigma_y is None else j.sigma_y
+                self.kind[k], self.sigma_y[k] = self.PROFILE, sigma_y
+                self.factor[k] = j.rate / (math.sqrt(2.0 * math.pi) * sigma_y)
+                r, d = (np.asarray(v, float) for v in j.profile)
+                self.profile_n[k] = r.size
+                self.profile_r[k, :r.size], self.profile_d[k, :r.size] = r, d
+            else:
+                self.kind[k], self.sigma[k] = self.GAUSSIAN, j.sigma
+                self.sigma_y[k] = 0.0 if j.sigma_y is None else j.sigma_y
+                self.factor[k] = (j.rate / (2.0 * math.pi * j.sigma**2) if j.sigma_y is None
+                                  else j.rate / (2.0 * math.pi * j.sigma * j.sigma_y))
+            if j.angle_deg != 90.0:
+                mirrored = math.cos(math.radians(j.angle_deg)) < 0.0
+                self.ray[k] = -1 if mirrored else 1
+                self.ray_tan[k] = math.tan(math.radians(180.0 - j.angle_deg if mirrored
+                                                        else j.angle_deg))
 
-    def flux(self, X, h, Y, eta, weight):
-        return np.stack([eta * j.flux(X, h, Y) * weight for j in self.jets])
-
-    def shadow(self, grid, h, section):
-        return np.stack([_shadow(grid, h, a, section) for a in self.angles])
-
-    def _g(self, px, py=0.0):
-        """G of every class at the slopes (px, py), stacked along a first axis."""
-        n = np.ndim(px)
-        norm = np.sqrt(1.0 + px * px + py * py)
-        sin_a = (self._col(self.s, n) - self._col(self.c, n) * px) / norm
-        alpha = np.arcsin(np.clip(sin_a, 0.0, 1.0)) * (180.0 / math.pi / self.ALPHA_STEP)
-        k = np.minimum(alpha.astype(np.int64), self.removal.shape[1] - 2)
-        w = alpha - k
-        k += self._col(np.arange(len(self.angles)) * self.removal.shape[1], n)
-        v0 = np.take(self.removal, k)
-        v = v0 + w * (np.take(self.removal, k + 1) - v0)
-        return v * smooth_positive(sin_a) * norm
-
-    def _g_minus(self, p):
-        i = np.clip(np.searchsorted(self.p_table, p) - 1, 0, self.p_table.size - 2)
-        lo, hi = self.p_table[i], self.p_table[i + 1]
-        w = np.clip((p - lo) / (hi - lo), 0.0, 1.0)
-        return self.g_minus[:, i] * (1.0 - w) + self.g_minus[:, i + 1] * w
+    def arriving(self, grid, X, h, Y, eta, weight, shadowing):
+        """eta q chi of every class, stacked along a first axis."""
+        section = grid.y is None
+        y = np.zeros(1) if section else grid.y
+        h2 = h[:, None] if section else h
+        w2 = np.broadcast_to(weight, h.shape)
+        w2 = w2[:, None] if section else w2
+        q = _stacked_arrivals(grid.x, y, not section, h2, eta, w2, shadowing, self.kind,
+                              self.factor, self.sigma, self.sigma_y, self.offset, self.cx,
+                              self.cz, self.profile_r, self.profile_d, self.profile_n,
+                              self.ray, self.ray_tan)
+        return q[:, :, 0] if section else q
 
     def rate(self, q, slopes):
         if len(slopes) == 2:
-            back, fwd = slopes
-            g = self._g(back) - self._g_minus(back) + self._g_minus(fwd)
-            return (q * g).sum(axis=0)
+            return _stacked_engquist_osher(q, *slopes, self.s, self.c, self.removal,
+                                           self.ALPHA_STEP, SMOOTH_SIN, self.p_table,
+                                           self.g_minus)
         bx, fx, by, fy = slopes
         return _stacked_lax_friedrichs(q, 0.5 * (bx + fx), 0.5 * (by + fy), fx - bx, fy - by,
                                        self.s, self.c, self.bound_x_2d, self.bound_y,
@@ -291,11 +310,112 @@ class ClassStack:
 
     def speed(self, q, dx, dy=None):
         n = q.ndim - 1
+        shape = (-1,) + (1,) * n
         if dy is None:
-            bound = self._col(self.bound_x, n) / dx
+            bound = self.bound_x.reshape(shape) / dx
         else:
-            bound = self._col(self.bound_x_2d, n) / dx + self._col(self.bound_y, n) / dy
+            bound = self.bound_x_2d.reshape(shape) / dx + self.bound_y.reshape(shape) / dy
         return float((q * bound).sum(axis=0).max())
+
+
+@njit
+def _interp_zero_outside(r, xp, fp, n, to_point):
+    """np.interp(r, xp[:n], fp[:n], left=0, right=0), xp increasing about 1 / to_point
+    apart."""
+    if not xp[0] <= r <= xp[n - 1]:
+        return 0.0
+    if r == xp[n - 1]:
+        return fp[n - 1]
+    # the profiles' points are evenly spaced: guess the interval, then step to it
+    lo = min(max(int((r - xp[0]) * to_point), 0), n - 2)
+    while xp[lo] > r:
+        lo -= 1
+    while xp[lo + 1] <= r:
+        lo += 1
+    slope = (fp[lo + 1] - fp[lo]) / (xp[lo + 1] - xp[lo])
+    return slope * (r - xp[lo]) + fp[lo]
+
+
+@njit
+def _stacked_arrivals(x, y, has_y, h, eta, weight, shadowing, kind, factor, sigma, sigma_y,
+                      offset, cx, cz, profile_r, profile_d, profile_n, ray, ray_tan):
+    """eta q chi (classes, nx, ny) on the cells (x_i, y_j, h_ij) [m], q as `Jet.flux` and
+    chi as `shadow_mask` along x for each y (the section: ny = 1, no y)."""
+    n_class, nx, ny = kind.size, x.size, y.size
+    out = np.zeros((n_class, nx, ny))
+    across = np.ones(ny)
+    blocked = np.empty(ny)
+    for k in range(n_class):
+        n = profile_n[k]
+        to_point = (n - 1) / (profile_r[k, n - 1] - profile_r[k, 0]) if n > 1 else 0.0
+        if has_y and sigma_y[k] > 0.0:
+            for j in range(ny):
+                across[j] = math.exp(-0.5 * y[j] * y[j] / sigma_y[k] ** 2)
+        for i in range(nx):
+            for j in range(ny):
+                r = -cz[k] * x[i] + cx[k] * h[i, j] - offset[k]
+                if kind[k] == 0:
+                    f = factor[k]
+                elif kind[k] == 2:
+                    f = (factor[k] * _interp_zero_outside(r, profile_r[k], profile_d[k], n,
+                                                          to_point) * across[j])
+                elif sigma_y[k] > 0.0:
+                    f = factor[k] * math.exp(-0.5 * r * r / sigma[k] ** 2) * across[j]
+                else:
+                    r2 = r * r + y[j] * y[j] if has_y else r * r
+                    f = factor[k] * math.exp(-0.5 * r2 / sigma[k] ** 2)
+                out[k, i, j] = eta * f * weight[i, j]
+        if shadowing and ray[k] != 0:
+            # along each ray toward the jet, a point is hidden below the highest of
+            # g = h -+ x tan(angle) on the jet's side of it
+            blocked[:] = -np.inf
+            for m in range(nx):
+                i = nx - 1 - m if ray[k] == 1 else m
+                for j in range(ny):
+                    g = h[i, j] - x[i] * ray_tan[k] if ray[k] == 1 else h[i, j] + x[i] * ray_tan[k]
+                    if g < blocked[j]:
+                        out[k, i, j] = 0.0
+                    blocked[j] = max(blocked[j], g)
+        across[:] = 1.0
+    return out
+
+
+@njit
+def _stacked_engquist_osher(q, back, fwd, s, c, removal, alpha_step, eps, p_table, g_minus):
+    """Sum over the classes of q (G(back) - G_minus(back) + G_minus(fwd)) on the section,
+    G as `_stacked_lax_friedrichs` and G_minus linear in the table `g_minus` on
+    `p_table`."""
+    n_class, nx = q.shape
+    out = np.zeros(nx)
+    last = removal.shape[1] - 2
+    to_index = 180.0 / math.pi / alpha_step
+    top = p_table.size - 2
+    for i in range(nx):
+        norm = math.sqrt(1.0 + back[i] * back[i])
+        ib = min(max(np.searchsorted(p_table, back[i]) - 1, 0), top)
+        jf = min(max(np.searchsorted(p_table, fwd[i]) - 1, 0), top)
+        wb = min(max((back[i] - p_table[ib]) / (p_table[ib + 1] - p_table[ib]), 0.0), 1.0)
+        wf = min(max((fwd[i] - p_table[jf]) / (p_table[jf + 1] - p_table[jf]), 0.0), 1.0)
+        for k in range(n_class):
+            if q[k, i] == 0.0:
+                continue
+            g = 0.0
+            sin_a = (s[k] - c[k] * back[i]) / norm
+            if sin_a > 0.0:
+                a = math.asin(min(sin_a, 1.0)) * to_index
+                m = min(int(a), last)
+                v = removal[k, m] + (a - m) * (removal[k, m + 1] - removal[k, m])
+                g = v * _ramp(sin_a, eps) * norm
+            minus_b = g_minus[k, ib] * (1.0 - wb) + g_minus[k, ib + 1] * wb
+            minus_f = g_minus[k, jf] * (1.0 - wf) + g_minus[k, jf + 1] * wf
+            out[i] += q[k, i] * (g - minus_b + minus_f)
+    return out
+
+
+@njit
+def _ramp(sin_a, eps):
+    """`smooth_positive` of sin_a > 0."""
+    return sin_a if sin_a >= eps else sin_a * sin_a * (2.0 * eps - sin_a) / (eps * eps)
 
 
 @njit
@@ -310,21 +430,20 @@ def _stacked_lax_friedrichs(q, px, py, dpx, dpy, s, c, bound_x, bound_y, removal
     out = np.zeros((nx, ny))
     last = removal.shape[1] - 2
     to_index = 180.0 / math.pi / alpha_step
+    norm = np.sqrt(1.0 + px * px + py * py)
     for k in range(n_class):
         for i in range(nx):
             for j in range(ny):
                 flux = q[k, i, j]
                 if flux == 0.0:
                     continue
-                norm = math.sqrt(1.0 + px[i, j] ** 2 + py[i, j] ** 2)
-                sin_a = (s[k] - c[k] * px[i, j]) / norm
+                sin_a = (s[k] - c[k] * px[i, j]) / norm[i, j]
                 g = 0.0
                 if sin_a > 0.0:
                     a = math.asin(min(sin_a, 1.0)) * to_index
                     m = min(int(a), last)
                     v = removal[k, m] + (a - m) * (removal[k, m + 1] - removal[k, m])
-                    ramp = sin_a if sin_a >= eps else sin_a * sin_a * (2.0 * eps - sin_a) / (eps * eps)
-                    g = v * ramp * norm
+                    g = v * _ramp(sin_a, eps) * norm[i, j]
                 out[i, j] += flux * (g - 0.5 * bound_x[k] * dpx[i, j] - 0.5 * bound_y[k] * dpy[i, j])
     return out
 
@@ -344,21 +463,44 @@ def _slopes(h, spacing, axis):
 
 
 def _slopes_eno2(h, spacing, axis):
-    """Second-order ENO one-sided slopes (Osher and Shu 1991): the first differences
-    corrected by the smaller (minmod) of the neighbouring second differences; at the
-    ends the first-order ones."""
-    back, fwd = _slopes(h, spacing, axis)
-    second = np.diff(h, 2, axis=axis) / spacing   # (D+ - D-) h at the interior points
-    pad = [(0, 0)] * h.ndim
-    pad[axis] = (1, 1)
-    second = np.pad(second, pad)                  # 0 at the ends: first order there
-    prev = np.roll(second, 1, axis=axis)
-    nxt = np.roll(second, -1, axis=axis)
-    return back + 0.5 * _minmod(prev, second), fwd - 0.5 * _minmod(second, nxt)
+    """Second-order ENO one-sided slopes (Osher and Shu 1991) of a 2D h along an axis:
+    the first differences corrected by the smaller (minmod) of the neighbouring second
+    differences; at the ends the first-order ones."""
+    if axis == 0:
+        return _eno2_rows(h, spacing)
+    back, fwd = _eno2_rows(h.T, spacing)
+    return back.T, fwd.T
 
 
+@njit
+def _eno2_rows(h, spacing):
+    """`_slopes_eno2` along the first axis."""
+    n, m = h.shape
+    back, fwd = np.empty((n, m)), np.empty((n, m))
+    for j in range(m):
+        for i in range(n):
+            lo, hi = max(i - 1, 0), min(i + 1, n - 1)
+            d_back = (h[lo + 1, j] - h[lo, j]) / spacing
+            d_fwd = (h[hi, j] - h[hi - 1, j]) / spacing
+            # second differences at i - 1, i, i + 1 (0 at the ends)
+            here = _second(h, i, j, n, spacing)
+            back[i, j] = d_back + 0.5 * _minmod(_second(h, i - 1, j, n, spacing), here)
+            fwd[i, j] = d_fwd - 0.5 * _minmod(here, _second(h, i + 1, j, n, spacing))
+    return back, fwd
+
+
+@njit
+def _second(h, i, j, n, spacing):
+    if i <= 0 or i >= n - 1:
+        return 0.0
+    return ((h[i + 1, j] - h[i, j]) - (h[i, j] - h[i - 1, j])) / spacing
+
+
+@njit
 def _minmod(a, b):
-    return np.where(a * b > 0.0, np.where(np.abs(a) < np.abs(b), a, b), 0.0)
+    if a * b > 0.0:
+        return a if abs(a) < abs(b) else b
+    return 0.0
 
 
 def _rate_2d(slopes, ham):

@@ -18,6 +18,8 @@ import math
 
 import numpy as np
 
+from awjpipe.jit import njit
+
 LAWS = ("power", "table", "auto")
 STRUCTURE_FLOOR = 0.10   # log-residual floor of the structure test (10 %)
 
@@ -97,18 +99,49 @@ class RemovalLaw:
                                            np.asarray(speed, float))
         if self.kind == "power":
             return power_law(self.coef, alpha, speed, self.v_ref)
-        a, v = alpha.ravel(), speed.ravel()
         a_grid = np.concatenate([[0.0], self.angles])
-        columns = np.stack([np.interp(a, a_grid, np.concatenate([[0.0], self.values[:, m]]))
-                            for m in range(len(self.speeds))], axis=1)
-        v_in = np.clip(v, self.speeds[0], self.speeds[-1])
-        if len(self.speeds) == 1:
-            value = columns[:, 0]
-        else:
-            j = np.clip(np.searchsorted(self.speeds, v_in, side="right") - 1, 0,
-                        len(self.speeds) - 2)
-            w = (v_in - self.speeds[j]) / (self.speeds[j + 1] - self.speeds[j])
-            rows = np.arange(len(a))
-            value = columns[rows, j] * (1.0 - w) + columns[rows, j + 1] * w
-        # beyond the tabulated speeds, the fitted speed exponent
-        return (value * (v / v_in) ** self.coef[1]).reshape(alpha.shape)
+        columns = np.vstack([np.zeros(len(self.speeds)), self.values])
+        return _table_law(alpha.ravel(), speed.ravel(), a_grid, columns, self.speeds,
+                          float(self.coef[1])).reshape(alpha.shape)
+
+
+@njit
+def _table_law(alpha, speed, a_grid, columns, speeds, exponent):
+    """The tabulated law at each (alpha, speed): linear in alpha on a_grid (columns: one
+    per speed), then linear in speed between the two columns around it, clamped to the
+    speeds tabulated and scaled beyond them by the fitted speed exponent."""
+    out = np.empty(alpha.size)
+    last = speeds.size - 1
+    for p in range(alpha.size):
+        v_in = min(max(speed[p], speeds[0]), speeds[last])
+        j, w = 0, 0.0
+        if last > 0:
+            j = min(_interval(speeds, v_in), last - 1)
+            w = (v_in - speeds[j]) / (speeds[j + 1] - speeds[j])
+        value = _column(alpha[p], a_grid, columns, j)
+        if last > 0:
+            value = value * (1.0 - w) + _column(alpha[p], a_grid, columns, j + 1) * w
+        out[p] = value if speed[p] == v_in else value * (speed[p] / v_in) ** exponent
+    return out
+
+
+@njit
+def _column(a, a_grid, columns, j):
+    """np.interp(a, a_grid, columns[:, j])."""
+    top = a_grid.size - 1
+    if a <= a_grid[0]:
+        return columns[0, j]
+    if a >= a_grid[top]:
+        return columns[top, j]
+    i = _interval(a_grid, a)
+    slope = (columns[i + 1, j] - columns[i, j]) / (a_grid[i + 1] - a_grid[i])
+    return slope * (a - a_grid[i]) + columns[i, j]
+
+
+@njit
+def _interval(grid, value):
+    """The last i with grid[i] <= value (0 below grid[0]), by a scan: the tables are short."""
+    i = 0
+    while i + 1 < grid.size and grid[i + 1] <= value:
+        i += 1
+    return i
