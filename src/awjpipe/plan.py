@@ -96,7 +96,9 @@ def flow_plan(fidelity, awj_runs, refine=1):
     return {"runs": runs, "of_run": of_run}
 
 
-DRAWS_PER_PART = 10   # bootstrap draws per job of the uncertainty stage
+# bootstrap draws per job of the uncertainty stage: the default 31 go 8, 8, 8, 7, so the
+# last job is not a lone draw or a long part that one core runs while the other idles
+DRAWS_PER_PART = 8
 
 
 def uncertainty_parts(draws):

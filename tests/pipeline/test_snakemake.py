@@ -213,7 +213,7 @@ def test_default_dry_run_lists_every_target(tmp_path):
     assert jobs["flow_run"] == 4 and jobs["track"] == 4 and jobs["footprint_variant"] == 5
     # the coupled row: case B's four points and case C's one, each with its later flows
     assert jobs["coupled_evolve"] == 5 and jobs["coupled_point"] == 1
-    # the central bootstrap draw and 30 resampled ones, 10 to a job
+    # the central bootstrap draw and 30 resampled ones, 8 to a job
     assert jobs["uncertainty_part"] == 4 and jobs["uncertainty"] == 1
     for name in FIGURES:
         assert f"standard/figures/{name}.png" in text
