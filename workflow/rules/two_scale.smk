@@ -390,6 +390,10 @@ rule uncertainty_part:
         f"{TWO}/uncertainty/part_{{part}}.timing.json",
     wildcard_constraints:
         part=r"\d+",
+    # the longest jobs once eta is calibrated: started first, so that the short case
+    # and coupled evolutions fill both cores at the end (one part left alone on a core
+    # for 131 s at standard without it)
+    priority: 1
     params:
         draws=UNCERTAINTY_DRAWS,
         process=PROCESS,

@@ -153,11 +153,14 @@ class Grid:
         return float(self.x[1] - self.x[0])
 
 
-def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=True):
+def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=True, path=None):
     """Heights at each of `times` [s] from h0 (default flat at 0), under the grains of
     `classes`, a list of (Jet, Hamiltonian): each arrives along its own direction, with
     its own incidence on the local surface and its own shadowing, and the surface
-    recedes at the sum of their rates (one class: the stationary jet).
+    recedes at the sum of their rates (one class: the stationary jet). With `path` (a
+    `path.JetPath`), the jets' lines pass through its centre (x_c(t), y_c(t)) instead
+    of the origin, no grains arrive while it is off, and a step moves the centre at
+    most cfl cells and ends on the path's waypoints.
 
     Returns (heights (len(times), *shape), diagnostics: steps, dt_max, removed volume
     booked by the scheme at each output time, max |grad h|). `mask` (same shape) is 1
@@ -176,7 +179,9 @@ def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=Tru
     cell = dx if section else dx * dy
     for t_out in times:
         while t < t_out * (1 - 1e-12):
-            q = source.arriving(grid, X, h, Y, eta, weight, shadowing)
+            centre = (0.0, 0.0) if path is None else path.at(t)
+            on = 1.0 if path is None or path.flowing(t) else 0.0
+            q = source.arriving(grid, X, h, Y, eta * on, weight, shadowing, centre)
             if section:
                 rate = source.rate(q, _slopes(h, dx, 0))
                 speed = source.speed(q, dx)
@@ -184,6 +189,10 @@ def evolve(grid, classes, eta, times, h0=None, cfl=0.5, mask=None, shadowing=Tru
                 rate = source.rate(q, _slopes_eno2(h, dx, 0) + _slopes_eno2(h, dy, 1))
                 speed = source.speed(q, dx, dy)
             dt = t_out - t if speed <= 0 else min(cfl / speed, t_out - t)
+            if path is not None:   # steps land on the path's turns
+                dt = min(dt, path.next_waypoint(t) - t)
+                if path.max_speed > 0:
+                    dt = min(dt, cfl * min(dx, dy or dx) / path.max_speed)
             if not section:   # Heun's method (TVD Runge-Kutta 2), as the ENO2 slopes want
                 stage = h - dt * rate
                 slopes = _slopes_eno2(stage, dx, 0) + _slopes_eno2(stage, dy, 1)
@@ -207,9 +216,10 @@ class OneClass:
     def __init__(self, jet, hamiltonian):
         self.jet, self.ham = jet, hamiltonian
 
-    def arriving(self, grid, X, h, Y, eta, weight, shadowing):
-        """eta q chi: the grains per m^2 per s normal to the jet that reach each cell."""
-        q = eta * self.jet.flux(X, h, Y) * weight
+    def arriving(self, grid, X, h, Y, eta, weight, shadowing, centre):
+        """eta q chi: the grains per m^2 per s normal to the jet that reach each cell,
+        the jet's line through `centre` (x_c, y_c) [m]."""
+        q = eta * self.jet.flux(X - centre[0], h, None if Y is None else Y - centre[1]) * weight
         return q * _shadow(grid, h, self.jet.angle_deg, grid.y is None) if shadowing else q
 
     def rate(self, q, slopes):
@@ -255,7 +265,7 @@ class ClassStack:
         factor before the in-plane shape, the across width (0: round), the profile
         padded to the longest, and its shadow's ray (0: none, 1: from +x, -1: from -x)."""
         n = len(self.jets)
-        longest = max([len(j.profile[0]) for j in self.jets if j.profile is not None] or [1])
+        longest = max([len(j.profile[0]) for j in self.jets if j.profile is not None] or [2])
         self.kind = np.zeros(n, np.int64)
         self.factor, self.sigma, self.sigma_y = np.zeros(n), np.ones(n), np.zeros(n)
         self.offset = np.array([j.offset for j in self.jets], float)
@@ -271,7 +281,7 @@ class ClassStack:
                 sigma_y = j.sigma if j.sigma_y is None else j.sigma_y
                 self.kind[k], self.sigma_y[k] = self.PROFILE, sigma_y
                 self.factor[k] = j.rate / (math.sqrt(2.0 * math.pi) * sigma_y)
-                r, d = (np.asarray(v, float) for v in j.profile)
+                r, d = _support(*(np.asarray(v, float) for v in j.profile))
                 self.profile_n[k] = r.size
                 self.profile_r[k, :r.size], self.profile_d[k, :r.size] = r, d
             else:
@@ -285,14 +295,15 @@ class ClassStack:
                 self.ray_tan[k] = math.tan(math.radians(180.0 - j.angle_deg if mirrored
                                                         else j.angle_deg))
 
-    def arriving(self, grid, X, h, Y, eta, weight, shadowing):
-        """eta q chi of every class, stacked along a first axis."""
+    def arriving(self, grid, X, h, Y, eta, weight, shadowing, centre):
+        """eta q chi of every class, stacked along a first axis, the jets' lines through
+        `centre` (x_c, y_c) [m]."""
         section = grid.y is None
-        y = np.zeros(1) if section else grid.y
+        y = np.zeros(1) if section else grid.y - centre[1]
         h2 = h[:, None] if section else h
         w2 = np.broadcast_to(weight, h.shape)
         w2 = w2[:, None] if section else w2
-        q = _stacked_arrivals(grid.x, y, not section, h2, eta, w2, shadowing, self.kind,
+        q = _stacked_arrivals(grid.x, centre[0], y, not section, h2, eta, w2, shadowing, self.kind,
                               self.factor, self.sigma, self.sigma_y, self.offset, self.cx,
                               self.cz, self.profile_r, self.profile_d, self.profile_n,
                               self.ray, self.ray_tan)
@@ -318,6 +329,16 @@ class ClassStack:
         return float((q * bound).sum(axis=0).max())
 
 
+def _support(r, density):
+    """The profile (r, density) cut to where it is not zero, with the zero on each side:
+    the same interpolant, zero outside, with fewer cells to look up."""
+    nonzero = np.flatnonzero(density)
+    if nonzero.size == 0:
+        return r[:2], density[:2]
+    lo, hi = max(nonzero[0] - 1, 0), min(nonzero[-1] + 1, r.size - 1)
+    return r[lo:hi + 1], density[lo:hi + 1]
+
+
 @njit
 def _interp_zero_outside(r, xp, fp, n, to_point):
     """np.interp(r, xp[:n], fp[:n], left=0, right=0), xp increasing about 1 / to_point
@@ -337,10 +358,11 @@ def _interp_zero_outside(r, xp, fp, n, to_point):
 
 
 @njit
-def _stacked_arrivals(x, y, has_y, h, eta, weight, shadowing, kind, factor, sigma, sigma_y,
-                      offset, cx, cz, profile_r, profile_d, profile_n, ray, ray_tan):
-    """eta q chi (classes, nx, ny) on the cells (x_i, y_j, h_ij) [m], q as `Jet.flux` and
-    chi as `shadow_mask` along x for each y (the section: ny = 1, no y)."""
+def _stacked_arrivals(x, x_c, y, has_y, h, eta, weight, shadowing, kind, factor, sigma,
+                      sigma_y, offset, cx, cz, profile_r, profile_d, profile_n, ray, ray_tan):
+    """eta q chi (classes, nx, ny) on the cells (x_i, y_j, h_ij) [m], q as `Jet.flux` of
+    jets whose lines pass through x_c [m] (y: already from the centre) and chi as
+    `shadow_mask` along x for each y (the section: ny = 1, no y)."""
     n_class, nx, ny = kind.size, x.size, y.size
     out = np.zeros((n_class, nx, ny))
     across = np.ones(ny)
@@ -353,7 +375,7 @@ def _stacked_arrivals(x, y, has_y, h, eta, weight, shadowing, kind, factor, sigm
                 across[j] = math.exp(-0.5 * y[j] * y[j] / sigma_y[k] ** 2)
         for i in range(nx):
             for j in range(ny):
-                r = -cz[k] * x[i] + cx[k] * h[i, j] - offset[k]
+                r = -cz[k] * (x[i] - x_c) + cx[k] * h[i, j] - offset[k]
                 if kind[k] == 0:
                     f = factor[k]
                 elif kind[k] == 2:
