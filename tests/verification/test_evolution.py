@@ -256,7 +256,8 @@ def _stack_of_every_kind():
 @pytest.mark.parametrize("shadowing", [False, True])
 def test_stacked_arrivals_are_each_jets_flux_and_shadow(three_d, shadowing):
     """The compiled pass of the class stack gives each class eta q chi as `Jet.flux`
-    and `shadow_mask` do, on a bumpy surface that shadows, with a mask."""
+    and `shadow_mask` do, on a bumpy surface that shadows, with a mask, the jets'
+    lines through a centre off the origin (a moving jet's)."""
     from awjpipe.twoscale.evolution import ClassStack, _shadow
     classes = _stack_of_every_kind()
     x = np.linspace(-3.0, 3.0, 61)
@@ -266,9 +267,10 @@ def test_stacked_arrivals_are_each_jets_flux_and_shadow(three_d, shadowing):
     Y = np.ones(shape) * grid.y[None, :] if three_d else None
     h = -0.8 * np.exp(-X**2) + 0.1 * np.sin(3.0 * X) + (0.05 * Y if three_d else 0.0)
     mask = (np.abs(X) < 2.5).astype(float)
-    q = ClassStack(classes).arriving(grid, X, h, Y, 0.7, mask, shadowing)
+    centre = (0.3, -0.2 if three_d else 0.0)
+    q = ClassStack(classes).arriving(grid, X, h, Y, 0.7, mask, shadowing, centre)
     for k, (jet, _) in enumerate(classes):
-        expected = 0.7 * jet.flux(X, h, Y) * mask
+        expected = 0.7 * jet.flux(X - centre[0], h, None if Y is None else Y - centre[1]) * mask
         if shadowing:
             expected = expected * _shadow(grid, h, jet.angle_deg, not three_d)
         np.testing.assert_allclose(q[k], expected, rtol=1e-13, atol=1e-300)

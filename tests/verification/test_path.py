@@ -1,0 +1,103 @@
+"""A moving jet in the surface evolution (twoscale/path.py, `evolve(..., path=...)`)
+against closed forms (docs/two-scale.md, "A moving jet"): a pass while the trench is
+shallow takes the volume removal rate over the traverse speed per unit length, in the
+footprint's marginal, and a raster recedes at that over the step-over, with the ripple
+that Poisson's summation of the passes gives."""
+
+import math
+
+import numpy as np
+import pytest
+
+from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
+from awjpipe.twoscale.path import raster, straight_pass
+
+RATE, SIGMA, V90, SPEED = 2.0, 1.0, 1.0, 1.0
+ETA = 1e-6   # a trench of about 1e-6 sigma deep: slopes of 1e-6, incidence 90 deg to 1e-12
+
+
+def jet_90():
+    return [(Jet(90.0, RATE, SIGMA), Hamiltonian(lambda a: V90 * np.sin(np.radians(a)) ** 2,
+                                                 90.0))]
+
+
+def test_a_shallow_pass_removes_the_rate_over_the_speed_in_the_footprints_marginal():
+    grid = Grid(np.arange(-6.0, 6.0 + 1e-9, 0.1), np.arange(-2.0, 2.0 + 1e-9, 0.1))
+    path = straight_pass(SPEED, (0.0, -9.0), (0.0, 9.0))   # 7 sigma past the cells
+    heights, diag = evolve(grid, jet_90(), ETA, [path.duration], path=path)
+    depth = -heights[-1]
+    area = depth.sum(axis=0) * grid.dx             # per unit length, at every y
+    expected = ETA * V90 * RATE / SPEED
+    np.testing.assert_allclose(area, expected, rtol=1e-6)
+    marginal = expected * np.exp(-0.5 * grid.x**2 / SIGMA**2) / (math.sqrt(2 * math.pi) * SIGMA)
+    np.testing.assert_allclose(depth, marginal[:, None] * np.ones(grid.y.size), rtol=0,
+                               atol=1e-6 * marginal.max())
+    assert diag["dt_max_s"] <= 0.5 * grid.dx / SPEED * (1.0 + 1e-12)   # half a cell a step
+
+
+@pytest.mark.parametrize("layers", [1, 2])
+def test_a_raster_recedes_at_the_rate_over_speed_and_step_over(layers):
+    """Passes along y, stepped over in x by s = sigma: the floor is flat to 1e-6 and
+    sinks by eta V rate / (u s) per layer."""
+    _, depth = _raster_floor(SIGMA, layers)
+    np.testing.assert_allclose(depth, layers * ETA * V90 * RATE / (SPEED * SIGMA), rtol=1e-6)
+
+
+def test_a_rasters_ripple_falls_as_the_step_over_shrinks_as_poisson_summation_says():
+    """Ra of the floor over whole periods, as a fraction of its mean, against the first
+    harmonic of the passes' sum, of amplitude 2 exp(-2 pi^2 sigma^2 / s^2), sampled at
+    the cells (the second harmonic is below 2e-3 of the first at s <= 3 sigma)."""
+    ra = {}
+    for s in (3.0, 2.0):
+        x, depth = _raster_floor(s * SIGMA, 1)
+        ra[s] = float(np.mean(np.abs(depth - depth.mean())) / depth.mean())
+        amplitude = 2.0 * math.exp(-2.0 * math.pi**2 * SIGMA**2 / (s * SIGMA) ** 2)
+        predicted = amplitude * float(np.mean(np.abs(np.cos(2.0 * math.pi * x / s))))
+        assert ra[s] == pytest.approx(predicted, rel=2e-3), s
+    assert ra[3.0] > 10.0 * ra[2.0]
+
+
+def _raster_floor(step_over, layers):
+    """(x, the floor's depth along x at y = 0) over x in [-6, 6) (a whole number of
+    periods), after a raster whose passes run from 6 sigma beyond the cells in y and
+    cover x out to 7 sigma beyond them, one on x = 0."""
+    dx = 0.2
+    grid = Grid(np.arange(-8.0, 8.0 + 1e-9, dx), np.arange(-2.0, 2.0 + 1e-9, dx))
+    passes = 2 * math.ceil(15.0 / step_over) + 1
+    path = raster(SPEED, step_over, passes, (-(passes // 2) * step_over, -8.0), 16.0,
+                  along="y", layers=layers)
+    heights, _ = evolve(grid, jet_90(), ETA, [path.duration], path=path)
+    window = (grid.x >= -6.0 - 1e-9) & (grid.x < 6.0 - 1e-9)
+    return grid.x[window], -heights[-1][window, grid.y.size // 2]
+
+
+def test_a_jet_that_is_off_removes_nothing():
+    grid = Grid(np.arange(-3.0, 3.0 + 1e-9, 0.2), np.arange(-3.0, 3.0 + 1e-9, 0.2))
+    path = raster(SPEED, 1.0, 2, (-0.5, -6.0), 12.0, along="y", alternate=False)
+    assert list(path.on) == [True, False, True]
+    back = path.t[1], path.t[2]
+    heights, _ = evolve(grid, jet_90(), ETA, [path.t[1], path.t[2]], path=path)
+    np.testing.assert_array_equal(heights[1], heights[0])   # the way back is off
+    assert heights[0].min() < 0.0 and back[1] > back[0]
+
+
+@pytest.mark.parametrize("bad, message", [
+    (lambda: straight_pass(0.0, (0, 0), (1, 0)), "speed: must be a number > 0, got 0.0"),
+    (lambda: straight_pass(1.0, (0, 0), (0, 0)), "a pass needs end != start"),
+    (lambda: raster(1.0, -1e-4, 3, (0, 0), 1.0), "step_over: must be a number > 0, got -0.0001"),
+    (lambda: raster(1.0, 1e-4, 0, (0, 0), 1.0), "passes: must be an integer >= 1, got 0"),
+    (lambda: raster(1.0, 1e-4, 2, (0, 0), 1.0, along="z"), "along: allowed x or y, got 'z'"),
+])
+def test_bad_paths_are_refused_in_one_line(bad, message):
+    with pytest.raises(ValueError, match="^" + message.replace("(", r"\(").replace(")", r"\)")
+                       + "$"):
+        bad()
+
+
+def test_a_raster_goes_through_its_passes_at_the_traverse_speed():
+    path = raster(0.02, 1e-4, 3, (1e-3, 0.0), 2e-3, along="x")
+    np.testing.assert_allclose(path.x, [1e-3, 3e-3, 3e-3, 1e-3, 1e-3, 3e-3])
+    np.testing.assert_allclose(path.y, [0.0, 0.0, 1e-4, 1e-4, 2e-4, 2e-4])
+    assert path.max_speed == pytest.approx(0.02)
+    assert path.at(0.05) == pytest.approx((2e-3, 0.0))
+    assert path.flowing(0.0) and not path.flowing(path.t[-1])
