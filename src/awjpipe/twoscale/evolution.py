@@ -34,6 +34,7 @@ import numpy as np
 from awjpipe.jit import njit
 
 SMOOTH_SIN = math.sin(math.radians(1.0))
+UNIFORM, GAUSSIAN, PROFILE = 0, 1, 2   # a class's flux in `_stacked_arrivals`
 TABLE_ANGLE_DEG = 89.95   # slopes are tabulated up to tan of this; steeper is an overhang
 
 
@@ -244,7 +245,6 @@ class ClassStack:
     the cells of the classes' summed bounds."""
 
     ALPHA_STEP = 0.01   # deg
-    UNIFORM, GAUSSIAN, PROFILE = 0, 1, 2
 
     def __init__(self, classes):
         self.jets, hams = zip(*classes)
@@ -276,16 +276,16 @@ class ClassStack:
         self.ray, self.ray_tan = np.zeros(n, np.int64), np.zeros(n)
         for k, j in enumerate(self.jets):
             if not math.isfinite(j.sigma):
-                self.kind[k], self.factor[k] = self.UNIFORM, j.rate
+                self.kind[k], self.factor[k] = UNIFORM, j.rate
             elif j.profile is not None:
                 sigma_y = j.sigma if j.sigma_y is None else j.sigma_y
-                self.kind[k], self.sigma_y[k] = self.PROFILE, sigma_y
+                self.kind[k], self.sigma_y[k] = PROFILE, sigma_y
                 self.factor[k] = j.rate / (math.sqrt(2.0 * math.pi) * sigma_y)
                 r, d = _support(*(np.asarray(v, float) for v in j.profile))
                 self.profile_n[k] = r.size
                 self.profile_r[k, :r.size], self.profile_d[k, :r.size] = r, d
             else:
-                self.kind[k], self.sigma[k] = self.GAUSSIAN, j.sigma
+                self.kind[k], self.sigma[k] = GAUSSIAN, j.sigma
                 self.sigma_y[k] = 0.0 if j.sigma_y is None else j.sigma_y
                 self.factor[k] = (j.rate / (2.0 * math.pi * j.sigma**2) if j.sigma_y is None
                                   else j.rate / (2.0 * math.pi * j.sigma * j.sigma_y))
@@ -376,9 +376,9 @@ def _stacked_arrivals(x, x_c, y, has_y, h, eta, weight, shadowing, kind, factor,
         for i in range(nx):
             for j in range(ny):
                 r = -cz[k] * (x[i] - x_c) + cx[k] * h[i, j] - offset[k]
-                if kind[k] == 0:
+                if kind[k] == UNIFORM:
                     f = factor[k]
-                elif kind[k] == 2:
+                elif kind[k] == PROFILE:
                     f = (factor[k] * _interp_zero_outside(r, profile_r[k], profile_d[k], n,
                                                           to_point) * across[j])
                 elif sigma_y[k] > 0.0:
