@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from awjpipe.twoscale.evolution import Grid, Hamiltonian, Jet, evolve
-from awjpipe.twoscale.path import raster, straight_pass
+from awjpipe.twoscale.path import raster, straight_pass, trench_classes
 
 RATE, SIGMA, V90, SPEED = 2.0, 1.0, 1.0, 1.0
 ETA = 1e-6   # a trench of about 1e-6 sigma deep: slopes of 1e-6, incidence 90 deg to 1e-12
@@ -70,6 +70,40 @@ def _raster_floor(step_over, layers):
     window = (grid.x >= -6.0 - 1e-9) & (grid.x < 6.0 - 1e-9)
     return grid.x[window], -heights[-1][window, grid.y.size // 2]
 
+
+
+def _pass_and_trench(angle, dx):
+    """(the 3D pass's cross-section at y = 0, the section under `trench_classes`) of a
+    trench about 0.1 sigma deep (slopes of about 0.15)."""
+    law = Hamiltonian(lambda a: np.sin(np.radians(a)) ** 2.0, angle)
+    classes = [(Jet(angle, RATE, SIGMA), law)]
+    x = np.arange(-6.0, 6.0 + 1e-9, dx)
+    grid = Grid(x, np.arange(-1.0, 1.0 + 1e-9, dx))
+    path = straight_pass(SPEED, (0.0, -8.0), (0.0, 8.0))
+    heights, _ = evolve(grid, classes, 0.2, [path.duration], path=path)
+    trench, _ = evolve(Grid(x), trench_classes(classes, SPEED), 0.2, [1.0])
+    return heights[-1][:, grid.y.size // 2], trench[-1]
+
+
+# measured: the gap 0.25 % and 1.2 % of the depth; from 0.2 to 0.1 sigma cells it fell
+# by 0.68 and 0.53
+@pytest.mark.parametrize("angle, tolerance, fall", [(90.0, 0.005, 0.8), (60.0, 0.015, 0.6)])
+def test_a_pass_cross_section_is_the_section_under_one_pass_dose(angle, tolerance, fall):
+    """A pass along y cuts, far from its ends, the section that one pass's dose cuts
+    (`trench_classes`): to `tolerance` of the depth at 0.1 sigma cells, the gap falling
+    as the cells shrink (at 60 deg it halves: the section's first-order error)."""
+    coarse = np.abs(np.subtract(*_pass_and_trench(angle, 0.2))).max()
+    cut, trench = _pass_and_trench(angle, 0.1)
+    gap = np.abs(cut - trench).max()
+    assert gap < tolerance * -cut.min() and -cut.min() > 0.05
+    assert cut.sum() == pytest.approx(trench.sum(), rel=3e-3)
+    assert gap < fall * coarse
+
+
+def test_a_uniform_flux_has_no_trench():
+    law = Hamiltonian(lambda a: np.ones(np.shape(a)), 90.0)
+    with pytest.raises(ValueError, match="^trench_classes: a uniform flux has no width"):
+        trench_classes([(Jet(90.0, 1.0, math.inf), law)], SPEED)
 
 def test_a_jet_that_is_off_removes_nothing():
     grid = Grid(np.arange(-3.0, 3.0 + 1e-9, 0.2), np.arange(-3.0, 3.0 + 1e-9, 0.2))

@@ -12,6 +12,7 @@ one direction, and between layers. The passes start and end where the caller put
 so that the turns are off it).
 """
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -104,3 +105,21 @@ def raster(speed, step_over, passes, start, length, along="y", alternate=True, l
             # the pass, then the step-over, or the way back (off, as between layers)
             on += [True, alternate and k < passes - 1]
     return _through(points, on[:-1], speed)
+
+
+def trench_classes(classes, speed):
+    """The classes of a pass along y (across the jets' plane) at `speed` [m/s] for the
+    trench's cross-section in x: each class's rate times sqrt(2 pi) sigma_y / u, the
+    across-plane width of its flux over the speed, so that the section evolved for
+    n seconds under them is the trench after n passes, far from its ends. Each pass's
+    dose is spread evenly over its second: the order of arrival within a pass and the
+    slope along the pass are left out (measured in docs/two-scale.md, "A moving jet")."""
+    speed = _positive(speed, "speed")
+    out = []
+    for jet, hamiltonian in classes:
+        if not math.isfinite(jet.sigma):
+            raise ValueError("trench_classes: a uniform flux has no width to pass over")
+        width = jet.sigma if jet.sigma_y is None else jet.sigma_y
+        out.append((dataclasses.replace(jet, rate=jet.rate * math.sqrt(2.0 * math.pi) * width
+                                        / speed), hamiltonian))
+    return out
