@@ -300,9 +300,7 @@ class ClassStack:
         `centre` (x_c, y_c) [m]."""
         section = grid.y is None
         y = np.zeros(1) if section else grid.y - centre[1]
-        h2 = h[:, None] if section else h
-        w2 = np.broadcast_to(weight, h.shape)
-        w2 = w2[:, None] if section else w2
+        h2, w2 = (h[:, None], weight[:, None]) if section else (h, weight)
         q = _stacked_arrivals(grid.x, centre[0], y, not section, h2, eta, w2, shadowing, self.kind,
                               self.factor, self.sigma, self.sigma_y, self.offset, self.cx,
                               self.cz, self.profile_r, self.profile_d, self.profile_n,
