@@ -8,18 +8,17 @@ A pass along x moves the jet in the plane of its inclination (the jet arrives fr
 across that plane. A raster is N passes a step-over s apart, in one direction or
 alternating, repeated over layers. The jet stays on while it steps over between
 alternating passes; it is off on the way back to the next pass's start of a raster in
-one direction, and between layers. The passes start and end where the caller puts them (beyond the part,
-so that the turns are off it).
+one direction, and between layers. The passes start and end where the caller puts
+them (beyond the part, so that the turns are off it).
 """
 
 import dataclasses
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 
-@dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True)
 class JetPath:
     """Waypoints: times t [s] (increasing), the centre's x, y [m] at them, and whether
     the jet is on along each leg (len(t) - 1)."""
