@@ -403,11 +403,9 @@ def _stacked_arrivals(x, x_c, y, has_y, h, eta, weight, shadowing, kind, factor,
 @njit
 def _stacked_engquist_osher(q, back, fwd, s, c, removal, alpha_step, eps, p_table, g_minus):
     """Sum over the classes of q (G(back) - G_minus(back) + G_minus(fwd)) on the section,
-    G as `_stacked_lax_friedrichs` and G_minus linear in the table `g_minus` on
-    `p_table`."""
+    G from `_tabulated_g` and G_minus linear in the table `g_minus` on `p_table`."""
     n_class, nx = q.shape
     out = np.zeros(nx)
-    last = removal.shape[1] - 2
     to_index = 180.0 / math.pi / alpha_step
     top = p_table.size - 2
     for i in range(nx):
@@ -419,13 +417,7 @@ def _stacked_engquist_osher(q, back, fwd, s, c, removal, alpha_step, eps, p_tabl
         for k in range(n_class):
             if q[k, i] == 0.0:
                 continue
-            g = 0.0
-            sin_a = (s[k] - c[k] * back[i]) / norm
-            if sin_a > 0.0:
-                a = math.asin(min(sin_a, 1.0)) * to_index
-                m = min(int(a), last)
-                v = removal[k, m] + (a - m) * (removal[k, m + 1] - removal[k, m])
-                g = v * _ramp(sin_a, eps) * norm
+            g = _tabulated_g(removal[k], (s[k] - c[k] * back[i]) / norm, norm, to_index, eps)
             minus_b = g_minus[k, ib] * (1.0 - wb) + g_minus[k, ib + 1] * wb
             minus_f = g_minus[k, jf] * (1.0 - wf) + g_minus[k, jf + 1] * wf
             out[i] += q[k, i] * (g - minus_b + minus_f)
@@ -433,9 +425,16 @@ def _stacked_engquist_osher(q, back, fwd, s, c, removal, alpha_step, eps, p_tabl
 
 
 @njit
-def _ramp(sin_a, eps):
-    """`smooth_positive` of sin_a > 0."""
-    return sin_a if sin_a >= eps else sin_a * sin_a * (2.0 * eps - sin_a) / (eps * eps)
+def _tabulated_g(removal, sin_a, norm, to_index, eps):
+    """G = V(alpha) smooth_positive(sin alpha) |(1, p)| of one class, V linear between
+    the points of its table `removal` (to_index points per radian), 0 facing away."""
+    if sin_a <= 0.0:
+        return 0.0
+    a = math.asin(min(sin_a, 1.0)) * to_index
+    m = min(int(a), removal.size - 2)
+    v = removal[m] + (a - m) * (removal[m + 1] - removal[m])
+    ramp = sin_a if sin_a >= eps else sin_a * sin_a * (2.0 * eps - sin_a) / (eps * eps)
+    return v * ramp * norm
 
 
 @njit
@@ -443,12 +442,10 @@ def _stacked_lax_friedrichs(q, px, py, dpx, dpy, s, c, bound_x, bound_y, removal
                             eps):
     """Sum over the classes of q G_LF on the 2D surface in one pass, skipping the cells
     a class's flux does not reach (a tracked class's flux lies in a strip): G_LF =
-    G(px, py) - bound_x dpx / 2 - bound_y dpy / 2 at the central slopes (px, py), with
-    G = V(alpha) smooth_positive(sin alpha) |(1, p)| as `Hamiltonian` and V linear
-    between the table's points (alpha_step apart)."""
+    G(px, py) - bound_x dpx / 2 - bound_y dpy / 2 at the central slopes (px, py), G as
+    `Hamiltonian` with each class's V tabulated alpha_step apart (`_tabulated_g`)."""
     n_class, nx, ny = q.shape
     out = np.zeros((nx, ny))
-    last = removal.shape[1] - 2
     to_index = 180.0 / math.pi / alpha_step
     norm = np.sqrt(1.0 + px * px + py * py)
     for k in range(n_class):
@@ -457,13 +454,8 @@ def _stacked_lax_friedrichs(q, px, py, dpx, dpy, s, c, bound_x, bound_y, removal
                 flux = q[k, i, j]
                 if flux == 0.0:
                     continue
-                sin_a = (s[k] - c[k] * px[i, j]) / norm[i, j]
-                g = 0.0
-                if sin_a > 0.0:
-                    a = math.asin(min(sin_a, 1.0)) * to_index
-                    m = min(int(a), last)
-                    v = removal[k, m] + (a - m) * (removal[k, m + 1] - removal[k, m])
-                    g = v * _ramp(sin_a, eps) * norm[i, j]
+                g = _tabulated_g(removal[k], (s[k] - c[k] * px[i, j]) / norm[i, j], norm[i, j],
+                                 to_index, eps)
                 out[i, j] += flux * (g - 0.5 * bound_x[k] * dpx[i, j] - 0.5 * bound_y[k] * dpy[i, j])
     return out
 
