@@ -20,11 +20,18 @@ PEER_PROBLEMS = {
             "fidelity.duration=5.0e-8"]}
 
 
+# one grain impact of the library at standard fidelity (90 deg, 300 m/s), kept at its end
+IMPACT_OVERRIDES = ["scene=impact", "fidelity=standard", "scene.angle=90"]
+STATES = ("awj", "rings", "impact")
+
+
 def state_overrides(name):
-    """The overrides of a named state: "awj", the AWJ state profiled, or "rings",
-    awjpipe's side of the rings pair beside PySPH."""
+    """The overrides of a named state: "awj", the AWJ state profiled, "rings",
+    awjpipe's side of the rings pair beside PySPH, or "impact", a library impact."""
     if name == "awj":
         return [*AWJ_OVERRIDES, f"fidelity.duration={AWJ_DURATION}"]
+    if name == "impact":
+        return list(IMPACT_OVERRIDES)
     return PEER_PROBLEMS[name]
 
 

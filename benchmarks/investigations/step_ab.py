@@ -11,7 +11,10 @@ drift cancels in it; the report is the median and the quartiles of the ratios, a
 tree's median step.
 
     python -m benchmarks.investigations.step_ab OLD_TREE NEW_TREE [--rounds 40] [--steps 10]
-        [--state awj|rings] [--threads 1]
+        [--state awj|rings|impact] [--threads 1] [--old-overrides ...] [--new-overrides ...]
+
+The same tree twice with other overrides per side compares two numerics, e.g. the
+solid formulations: `step_ab . . --state impact --new-overrides sph.solid=total_lagrangian`.
 
 A tree is a checkout of this repository (e.g. `git worktree add /tmp/old COMMIT`); its
 package is imported from TREE/src, on --threads numba threads, and reaches the state
@@ -31,6 +34,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks.states import STATES
+
 # s: longer than an idle worker's spin (300 000 of them outlast a 10 ms gap, not a 30 ms one)
 PAUSE_S = 0.1
 
@@ -41,7 +46,7 @@ REPO = Path(__file__).resolve().parents[2]
 WORKER = r"""
 import sys, time
 from benchmarks.states import solver_after, state_overrides
-solver, _ = solver_after(state_overrides(sys.argv[1]))
+solver, _ = solver_after(state_overrides(sys.argv[1]) + sys.argv[2:])
 print("ready", solver.particles.n, flush=True)
 for line in sys.stdin:
     steps = int(line)
@@ -52,13 +57,13 @@ for line in sys.stdin:
 """
 
 
-def worker(tree, state, threads):
+def worker(tree, state, threads, overrides=()):
     tree = Path(tree).resolve()
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tree / "src"), str(REPO)]),
            "NUMBA_NUM_THREADS": str(threads), "OPENBLAS_NUM_THREADS": "1",
            "PYTHONWARNINGS": "ignore"}
     err = tempfile.TemporaryFile("w+")   # kept for failures; a pipe could fill and block
-    proc = subprocess.Popen([sys.executable, "-P", "-c", WORKER, state],
+    proc = subprocess.Popen([sys.executable, "-P", "-c", WORKER, state, *overrides],
                             cwd=tree, env=env, text=True, stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, stderr=err)
     proc.err = err
@@ -90,12 +95,14 @@ def main():
     ap.add_argument("new", help="source tree B")
     ap.add_argument("--rounds", type=int, default=40)
     ap.add_argument("--steps", type=int, default=10, help="steps per turn")
-    ap.add_argument("--state", choices=["awj", "rings"], default="awj")
+    ap.add_argument("--state", choices=STATES, default="awj")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--old-overrides", nargs="*", default=[], help="Hydra overrides of side A")
+    ap.add_argument("--new-overrides", nargs="*", default=[], help="Hydra overrides of side B")
     ap.add_argument("--out", type=Path, default=Path("results/benchmarks/step_ab.json"))
     args = ap.parse_args()
-    procs = [worker(args.old, args.state, args.threads),
-             worker(args.new, args.state, args.threads)]
+    procs = [worker(args.old, args.state, args.threads, args.old_overrides),
+             worker(args.new, args.state, args.threads, args.new_overrides)]
     counts = []
     trees = (args.old, args.new)
     for tree, proc in zip(trees, procs):
@@ -115,6 +122,7 @@ def main():
     ratios = sorted(a / b for a, b in zip(*times))
     q1, median, q3 = statistics.quantiles(ratios, n=4)
     result = {"old": str(args.old), "new": str(args.new), "state": args.state,
+              "old_overrides": args.old_overrides, "new_overrides": args.new_overrides,
               "threads": args.threads, "particles": counts,
               "rounds": args.rounds, "steps_per_turn": args.steps,
               "median_step_ms": [1e3 * statistics.median(t) for t in times],

@@ -73,4 +73,14 @@ two_scale:
     ts_cells_2.5um: {process_dx: 2.5e-6, process_dx_3d: 5.0e-6}
     ts_cfl_0.25: {cfl: 0.25}
     ts_total_lagrangian: {solid: total_lagrangian}   # the coating and grain as total-Lagrangian bodies
+    # the former impact patch (12 x 5 grain diameters, clamped), its sequences' too
+    ts_patch_12x5_clamped: {overrides: [scene.patch_width=12, scene.patch_depth=5, scene.boundary=clamped, impact.sequence.patch_width=12, impact.sequence.patch_depth=5]}
     ts_finest: {grain_spacings: 8, process_dx: 2.5e-6, process_dx_3d: 5.0e-6, cfl: 0.25}
+  # V(alpha)'s error budget (snakemake error_budget): single impacts at `speed` and every
+  # library angle, for `seeds`, under `default` and each of `choices` ({choice: variant});
+  # each choice's pits and verdicts from its variant's library
+  error_budget:
+    speed: 300.0           # m/s
+    seeds: [1, 2, 3, 4, 5]   # the standard error of the mean needs more than the library's 3
+    default: ts_standard
+    choices: {patch: ts_patch_12x5_clamped, resolution: ts_grain_8, solid: ts_total_lagrangian}

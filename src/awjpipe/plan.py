@@ -12,7 +12,7 @@ import math
 
 from omegaconf import OmegaConf
 
-from awjpipe.checks import ConfigError, known_keys
+from awjpipe.checks import ConfigError, known_keys, number, numbers
 from awjpipe.config.compose import compose_config, sweep_params
 from awjpipe.sph.choices import SOLID_FORMULATIONS
 
@@ -132,7 +132,7 @@ def footprint_variants(fidelity):
 def impact_settings(fidelity, fidelity_overrides=()):
     """The impact library's settings (conf/impact) with the fidelity's `impact_grid`
     over them (the test fidelity trims the grid)."""
-    cfg = compose_config((f"fidelity={fidelity}", *fidelity_overrides))
+    cfg = compose_config(("scene=impact", f"fidelity={fidelity}", *fidelity_overrides))
     settings = {**cfg["impact"], **(cfg["fidelity"].get("impact_grid") or {})}
     known_keys(settings, IMPACT_KEYS, "impact")
     return settings
@@ -158,17 +158,23 @@ def impact_plan(fidelity, fidelity_overrides=()):
     patch = {k: float(seq[k]) for k in SEQUENCE_PATCH if k in seq}
     runs, out = {}, []
     for role, angle, speed, seed, diameter, impacts in points:
-        # plain values of the scene's own keys: set directly, as Hydra would
-        scene = {**base["scene"], "angle": float(angle), "speed": float(speed),
-                 "seed": int(seed), "grain_diameter": float(diameter), "impacts": int(impacts),
-                 **(patch if role == "sequence" else {})}
-        cfg = {**base, "scene": scene}
-        rid = run_id(cfg)
-        runs.setdefault(rid, {**physics(cfg), "case": {"name": "impact"}})
+        rid, cfg = impact_run(base, angle, speed, seed, diameter, impacts,
+                              patch if role == "sequence" else {})
+        runs.setdefault(rid, cfg)
         out.append({"role": role, "angle_deg": float(angle), "speed_m_s": float(speed),
                     "seed": int(seed), "grain_diameter_m": float(diameter), "impacts": impacts,
                     "run_id": rid})
     return {"settings": st, "runs": runs, "points": out}
+
+
+def impact_run(base, angle, speed, seed, diameter, impacts=1, patch=None):
+    """(run id, run config) of one impact run of the composed impact scene `base`."""
+    # plain values of the scene's own keys: set directly, as Hydra would
+    scene = {**base["scene"], "angle": float(angle), "speed": float(speed),
+             "seed": int(seed), "grain_diameter": float(diameter), "impacts": int(impacts),
+             **(patch or {})}
+    cfg = {**base, "scene": scene}
+    return run_id(cfg), {**physics(cfg), "case": {"name": "impact"}}
 
 
 def study_plan(path):
@@ -222,7 +228,10 @@ def study_plan(path):
     return {"study": study, "runs": runs, "points": points, "verification": checks}
 
 
-TWO_SCALE_VARIANT_KEYS = {"grain_spacings", "process_dx", "process_dx_3d", "cfl", "solid"}
+TWO_SCALE_VARIANT_KEYS = {"grain_spacings", "process_dx", "process_dx_3d", "cfl", "solid",
+                          "overrides"}
+LIBRARY_OVERRIDE_PREFIXES = ("scene.", "impact.")
+BUDGET_KEYS = {"speed", "seeds", "default", "choices"}
 
 
 def study_fidelity(path):
@@ -239,6 +248,7 @@ def two_scale_study_plan(path, fidelity):
     formulation (`solid`: sph.solid), the calibration and the evolution on its cells and
     step."""
     study = OmegaConf.to_container(OmegaConf.load(path), resolve=True).get("two_scale") or {}
+    known_keys(study, {"reference", "default", "variants", "error_budget"}, "study.two_scale")
     variants = study.get("variants") or {}
     for key in ("reference", "default"):
         if variants and study.get(key) not in variants:
@@ -255,13 +265,67 @@ def two_scale_study_plan(path, fidelity):
                 raise ConfigError(f"study.two_scale.variants.{name}.solid: allowed one of "
                                   f"{list(SOLID_FORMULATIONS)}, got {v['solid']!r}")
             overrides += (f"sph.solid={v['solid']}",)
+        overrides += _library_overrides(v or {}, f"study.two_scale.variants.{name}.overrides")
         library = impact_plan(fidelity, overrides)
         runs.update(library["runs"])
         out[name] = {"overrides": list(overrides),
                      "cfl": float((v or {}).get("cfl", process["cfl"])),
                      "points": library["points"], "settings": library["settings"]}
+    budget = error_budget_plan(study.get("error_budget"), out, fidelity)
+    runs.update(budget["runs"])
     return {"settings": {k: study.get(k) for k in ("reference", "default")},
-            "variants": out, "runs": runs}
+            "variants": out, "runs": runs, "error_budget": budget}
+
+
+def _library_overrides(variant, name):
+    """A variant's own Hydra overrides of its library's impact runs (scene.* and impact.*
+    keys: the patch, its boundary, the sequences' patch)."""
+    extra = variant.get("overrides") or []
+    if not (isinstance(extra, list) and all(
+            isinstance(o, str) and "=" in o and o.startswith(LIBRARY_OVERRIDE_PREFIXES)
+            for o in extra)):
+        raise ConfigError(f"{name}: allowed a list of Hydra overrides of "
+                          f"{' or '.join(p + '*' for p in LIBRARY_OVERRIDE_PREFIXES)} keys, "
+                          f"got {extra!r}")
+    return tuple(extra)
+
+
+def error_budget_plan(budget, variants, fidelity):
+    """V(alpha)'s error budget (a study's `two_scale.error_budget`): single impacts at one
+    speed, every library angle and `seeds`, under the `default` two-scale variant and under
+    each of `choices` ({choice: variant}): {"settings": {speed_m_s, seeds, criterion,
+    default, choices}, "points": [{choice, variant, angle_deg, seed, run_id}], "runs":
+    {run_id: config}}. Empty without the key. A point of a library shares its run."""
+    if not budget:
+        return {"settings": None, "points": [], "runs": {}}
+    prefix = "study.two_scale.error_budget"
+    known_keys(budget, BUDGET_KEYS, prefix)
+    speed = number(budget, "speed", prefix, low=0, low_open=True)
+    seeds = [int(s) for s in numbers(budget, "seeds", prefix, low=0, min_length=2)]
+    if len(set(seeds)) != len(seeds) or any(s != int(s) for s in budget["seeds"]):
+        raise ConfigError(f"{prefix}.seeds: allowed distinct whole numbers, got {budget['seeds']!r}")
+    choices = budget.get("choices")
+    if not (isinstance(choices, dict) and choices):
+        raise ConfigError(f"{prefix}.choices: allowed {{choice: two-scale variant}}, got {choices!r}")
+    chosen = {"default": budget.get("default"), **choices}
+    for choice, variant in chosen.items():
+        if variant not in variants:
+            key = "default" if choice == "default" else f"choices.{choice}"
+            raise ConfigError(f"{prefix}.{key}: allowed one of {sorted(variants)}, got {variant!r}")
+    points, runs = [], {}
+    for choice, variant in chosen.items():
+        overrides = variants[variant]["overrides"]
+        base = compose_config(("scene=impact", f"fidelity={fidelity}", *overrides))
+        for angle in variants[variant]["settings"]["angles"]:
+            for seed in seeds:
+                rid, cfg = impact_run(base, angle, speed, seed, base["scene"]["grain_diameter"])
+                runs.setdefault(rid, cfg)
+                points.append({"choice": choice, "variant": variant, "angle_deg": float(angle),
+                               "seed": seed, "run_id": rid})
+    criterion = variants[chosen["default"]]["settings"]["criterion"]
+    settings = {"speed_m_s": speed, "seeds": seeds, "criterion": criterion,
+                "default": chosen["default"], "choices": dict(choices)}
+    return {"settings": settings, "points": points, "runs": runs}
 
 
 def numerics_overrides(sph, scene_overrides, overrides=()):

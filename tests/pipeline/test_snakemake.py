@@ -189,7 +189,8 @@ def test_report_is_generated(pipeline, study, tmp_path):
     snakemake("all", "speed_vs_error", "--cores", "1", *cfg, "study=conf/study/test.yaml",
               "--report", str(report))
     assert report.stat().st_size > 10_000
-    names = ["speed_vs_error.png", "table.csv", "reductions.csv", "summary.csv", "claims.csv"]
+    names = ["speed_vs_error.png", "table.csv", "reductions.csv", "summary.csv", "claims.csv",
+             "error_budget.csv", "error_budget_verdicts.csv"]
     for name in names + [f"{f}.png" for f in FIGURES]:
         assert name in report.read_text(errors="ignore"), name
 
@@ -243,11 +244,35 @@ def test_speed_vs_error_study_table_and_figure(study):
 
 
 @pytest.mark.slow
+def test_error_budget_of_the_removal_law_and_its_verdicts(pipeline, study):
+    """V(alpha)'s budget at every library angle, and the default choice's central draw
+    is the pipeline's own: the same library gives the same eta and the same verdicts."""
+    budget = pd.read_csv(study / "error_budget.csv")
+    assert budget["angle_deg"].tolist() == [30.0, 60.0, 90.0]
+    assert (budget["seeds"] == 2).all() and (budget["removal_ratio_mean"] > 0).all()
+    assert (budget["seeds_sem_pct"] > 0).all() and (budget["solid_change_pct"] != 0).any()
+    verdicts = pd.read_csv(study / "error_budget_verdicts.csv").set_index("choice")
+    assert list(verdicts.index) == ["default", "solid"]
+    out, _ = pipeline
+    draws = pd.read_csv(out / "test" / "two_scale" / "uncertainty" / "draws.csv")
+    own = draws[draws["draw"] == 0].iloc[0]
+    assert verdicts.loc["default", "eta"] == pytest.approx(own["eta"], rel=1e-9)
+    claims = [c for c in draws if c.startswith("holds: ")]
+    for claim in claims:
+        expected = "holds" if own[claim] else "does not hold"
+        assert verdicts.loc["default", claim[len("holds: "):]] == expected, claim
+    assert verdicts.loc["solid", "eta"] != verdicts.loc["default", "eta"]
+
+
+@pytest.mark.slow
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
     # 27 variants x 2 angles; both figures of the report
     assert jobs["study_run"] == 54 and jobs["study_point"] == 54 and jobs["study_table"] == 1
     assert jobs["study_figure"] == jobs["study_convergence_figure"] == 1
+    # the error budget: one table, and the central draw of its four choices' libraries
+    assert jobs["study_error_budget"] == jobs["study_error_budget_verdicts"] == 1
+    assert jobs["study_verdicts"] == 4
 
 
 def replace_once(text, old, new):

@@ -97,6 +97,23 @@ def test_two_blocks_are_two_bodies_and_a_lone_particle_none(material):
     assert body[0] != body[16]
 
 
+def test_a_grain_too_small_to_span_m_stays_updated_and_a_lattice_corner_stays_bonded(material):
+    """Three particles in an L (a grain 2 spacings across) span M too thinly to hold a
+    reference (det M 0.018-0.041 against the floor of 0.068): all turn fragment. A 2 x 2
+    block (0.078) and every particle of an 8 x 8 block, corners included (0.137), stay."""
+    zro2 = material("zro2")
+    ell = np.array([[0.0, 0.0], [DX, 0.0], [0.0, DX]]) + [40 * DX, 0.0]
+    square = lattice([0.0, 0.0], [2 * DX, 2 * DX], DX) + [20 * DX, 0.0]
+    plate = lattice([0.0, 0.0], [8 * DX, 8 * DX], DX)
+    x = np.concatenate([plate, square, ell])
+    pt = Particles.create(x, np.zeros_like(x), zro2.density * DX**2, zro2.density, 0)
+    solver = Solver(pt, [zro2], DX, Numerics(**TL))
+    body = solver.body[np.argsort(solver.particles.pid)]
+    assert (body[-3:] == -1).all()
+    assert (body[:64] == body[0]).all() and body[0] >= 0
+    assert (body[64:68] == body[64]).all() and body[64] not in (-1, body[0])
+
+
 def test_a_wrong_formulation_is_refused_in_one_line():
     with pytest.raises(ConfigError, match=r"sph.solid: .*total_lagrangian"):
         numerics_from_config({"solid": "lagrangian"})

@@ -153,6 +153,31 @@ def two_scale_study_footprints(wildcards):
     return [f"{ROOT}/{fidelity}/two_scale/footprints/{run}.nc" for run in runs]
 
 
+@functools.cache
+def study_case_runs():
+    """Every case's runs at the study's fidelity (the pipeline's, its default seeds)."""
+    cases = plan(study_fidelity(STUDY_FILE))["cases"]
+    return {case: sorted({run for run, _ in cases[case]}) for case in "ABC"}
+
+
+def study_case_footprints():
+    fidelity = study_fidelity(STUDY_FILE)
+    runs = sorted({run for case in study_case_runs().values() for run in case})
+    return [f"{ROOT}/{fidelity}/two_scale/footprints/{run}.nc" for run in runs]
+
+
+def error_budget_choices():
+    """{choice: two-scale variant} of the study's error budget, the default first."""
+    settings = TWO_SCALE_STUDY()["error_budget"]["settings"]
+    return {"default": settings["default"], **settings["choices"]} if settings else {}
+
+
+def error_budget_targets():
+    if not error_budget_choices():
+        return []
+    return [f"{STUDY_OUT}/error_budget.csv", f"{STUDY_OUT}/error_budget_verdicts.csv"]
+
+
 def study_points(wildcards=None):
     return [f"{STUDY_OUT}/points/{p['run_id']}.json" for p in STUDY()["points"]]
 

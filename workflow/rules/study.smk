@@ -6,6 +6,13 @@ rule speed_vs_error:
         f"{STUDY_OUT}/speed_vs_error.png",
         f"{STUDY_OUT}/convergence.png",
         f"{STUDY_OUT}/two_scale_speed_vs_error.png",
+        lambda w: error_budget_targets(),
+
+
+# V(alpha)'s error budget (the study's two_scale.error_budget): `snakemake error_budget`
+rule error_budget:
+    input:
+        lambda w: error_budget_targets(),
 
 
 rule study_setup:
@@ -213,3 +220,61 @@ rule study_two_scale_figure:
         "../envs/awjpipe.yaml"
     script:
         "../scripts/figure.py"
+
+
+rule study_error_budget:
+    input:
+        runs=lambda w: [f"{IMPACTS}/{p['run_id']}/run.json"
+                        for p in TWO_SCALE_STUDY()["error_budget"]["points"]],
+        code="src/awjpipe/twoscale/error_budget.py",
+    output:
+        report(f"{STUDY_OUT}/error_budget.csv", caption="../report/error_budget.rst",
+               category="Speed vs error"),
+    params:
+        points=lambda w: TWO_SCALE_STUDY()["error_budget"]["points"],
+        settings=lambda w: TWO_SCALE_STUDY()["error_budget"]["settings"],
+    log:
+        f"{STUDY_OUT}/logs/error_budget.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/error_budget.py"
+
+
+rule study_verdicts:
+    input:
+        table=f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.nc",
+        footprints=lambda w: study_case_footprints(),
+        calibration=f"{ROOT}/{study_fidelity(STUDY_FILE)}/two_scale/calibration.json",
+        code=TWO_SCALE_CODE + ANALYSIS_CODE + ["src/awjpipe/analysis/claims.py"],
+    output:
+        f"{STUDY_OUT}/two_scale/{{variant}}/verdicts.csv",
+        f"{STUDY_OUT}/two_scale/{{variant}}/verdicts.timing.json",
+    params:
+        variant=lambda w: TWO_SCALE_STUDY()["variants"][w.variant],
+        fidelity=study_fidelity(STUDY_FILE),
+        case_runs=lambda w: study_case_runs(),
+    log:
+        f"{STUDY_OUT}/logs/two_scale/{{variant}}_verdicts.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/study_verdicts.py"
+
+
+rule study_error_budget_verdicts:
+    input:
+        draws=lambda w: [f"{STUDY_OUT}/two_scale/{v}/verdicts.csv"
+                         for v in error_budget_choices().values()],
+        code="src/awjpipe/twoscale/error_budget.py",
+    output:
+        report(f"{STUDY_OUT}/error_budget_verdicts.csv",
+               caption="../report/error_budget_verdicts.rst", category="Speed vs error"),
+    params:
+        choices=lambda w: list(error_budget_choices()),
+    log:
+        f"{STUDY_OUT}/logs/error_budget_verdicts.log",
+    conda:
+        "../envs/awjpipe.yaml"
+    script:
+        "../scripts/error_budget_verdicts.py"

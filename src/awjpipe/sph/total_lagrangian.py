@@ -37,8 +37,9 @@ Failure: a bond breaks when the damage of either particle reaches 1, so a partic
 that fails loses all its bonds and goes on as an updated-Lagrangian fragment, which
 flows with the water and meets the body as any other solid does. The particles round
 it correct their gradients over the bonds they keep; one whose bonds no longer span
-M (det M < 0.01) becomes a fragment too. Breaking bonds, unlike re-referencing, keeps
-the body's undamaged part total-Lagrangian however far the fragments flow.
+M (det M below half a lattice corner's) becomes a fragment too, and so does a body too
+small to span it. Breaking bonds, unlike re-referencing, keeps the body's undamaged part
+total-Lagrangian however far the fragments flow.
 
 Bodies: each connected set of bonds is one body. The updated-Lagrangian pair pass
 skips the pairs within one body (their forces are these) and keeps the pairs between
@@ -56,10 +57,12 @@ from awjpipe.sph.artificial_viscosity import monaghan
 from awjpipe.sph.kernels import norm, shape_f, shape_w
 from awjpipe.sph.tensor import inverse3
 
-# det M below which a particle's bonds do not span its neighbourhood: a line or a plane
-# of particles has det M = 0, while the corner of a cubic lattice at hdx = 1.3 keeps
-# 0.021 in 3D (0.137 in 2D) and must stay on its body
-SPAN_FLOOR = 0.01
+# det M below which a particle's bonds do not span its neighbourhood, by dimension: half
+# of what the corner of a square (cubic) lattice keeps at hdx = 1.3, 0.137 in 2D (0.021
+# in 3D), so a corner stays on its body. A line of particles has det M = 0; a
+# three-particle grain (2 spacings across) 0.018-0.041, and its M^-1 blew it apart at
+# 360 m/s; the edge of a grain 4 spacings across keeps at least 0.096.
+SPAN_FLOOR = (0.0, 0.0, 0.068, 0.0105)
 
 
 class ReferenceBodies:
@@ -186,7 +189,7 @@ def _corrections(X, volume, start, partner, intact, active, kid, h, dim, w0, g_o
             count += 1
         if dim == 2:
             M[2, 2] = 1.0
-        if count >= dim and inverse3(M, minv[r]) >= SPAN_FLOOR:
+        if count >= dim and inverse3(M, minv[r]) >= SPAN_FLOOR[dim]:
             spans[r] = True
     for r in range(n):
         for b in range(start[r], start[r + 1]):
