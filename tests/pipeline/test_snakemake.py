@@ -113,8 +113,10 @@ def _line(ax, label):
 
 
 def _range(values, scale=1.0):
+    """The finite values' range, as a figure draws them (plots/figures.shown)."""
     values = np.asarray(values, float).ravel() * scale
-    return [np.nanmin(values), np.nanmax(values)]
+    values = values[np.isfinite(values)]
+    return [values.min(), values.max()]
 
 
 @pytest.mark.slow
@@ -180,7 +182,22 @@ def test_the_strip_target_writes_the_map_and_its_figure(pipeline):
     angles = {p["angle_deg"] for _, p in plan("test", [1])["cases"]["B"]}
     assert set(table["angle_deg"]) == angles and set(table["map"]) == {"speed", "step_over"}
     assert len(table) == len(angles) * 16
-    assert (out / "test" / "figures" / "strip_map.png").stat().st_size > 1000
+    # the map's figure shows strip.nc: passes and Ra per angle on both axes, the section
+    panels = _shown(out / "test" / "figures" / "strip_map.png")
+    with xr.open_dataset(out / "test" / "two_scale" / "strip" / "strip.nc") as ds:
+        for k, (name, factor) in enumerate((("passes_to_strip", 1.0), ("ra_at_strip_m", 1e6))):
+            for col, axis in enumerate(("speed", "step_over")):
+                ax = panels[3 * k + col]
+                for a in ds["angle"].values:
+                    line = _line(ax, f"{a:g}°")
+                    assert line["y"] == pytest.approx(
+                        _range(ds[f"{name}_by_{axis}"].sel(angle=a), factor))
+        section = panels[2]
+        for a in ds["angle"].values:
+            assert _line(section, f"{a:g}°")["y"] == pytest.approx(
+                _range(ds["section"].sel(angle=a), 1e6))
+        assert _line(section, "top coat's base")["y"][0] == pytest.approx(
+            -ds.attrs["coating_thickness_m"] * 1e6)
 
 
 def test_report_is_generated(pipeline, study, tmp_path):
@@ -225,7 +242,12 @@ def test_speed_vs_error_study_table_and_figure(study):
     reductions = pd.read_csv(study / "reductions.csv")
     assert set(reductions["fidelity"]) >= {"draft", "standard", "test"}
     assert reductions[reductions["fidelity"] == "test"]["measured"].all()
-    assert (study / "speed_vs_error.png").stat().st_size > 1000
+    # the figure's points are the table's: per angle the variants that ran, off the reference
+    for ax, angle in zip(_shown(study / "speed_vs_error.png"), sorted(t["angle_deg"].unique())):
+        g = ok[(ok["angle_deg"] == angle) & ~ok["is_reference"] & ok["pareto_comparable"]]
+        points = next(c for c in ax["collections"] if c["label"] == "variant")
+        assert points["points"] == len(g)
+        assert points["x"] == pytest.approx(_range(g["wall_time_s"]))
     summary = pd.read_csv(study / "summary.csv")
     assert list(summary["variant"]) == ["test"] and summary["wall_time_s"].iloc[0] > 0
     # the verification scene with each variant's numerics: spacings share the default's
@@ -241,6 +263,14 @@ def test_speed_vs_error_study_table_and_figure(study):
     assert solid["ts_total_lagrangian"] == "total_lagrangian" and solid["ts_test"] == "updated"
     depth = two.groupby("variant")["max_depth"].mean()
     assert depth["ts_total_lagrangian"] > 0 and depth["ts_total_lagrangian"] != depth["ts_test"]
+    for ax, angle in zip(_shown(study / "two_scale_speed_vs_error.png"),
+                         sorted(two["angle_deg"].unique())):
+        g = two[(two["angle_deg"] == angle) & ~two["is_reference"]]
+        points = next(c for c in ax["collections"] if c["label"] == "variant")
+        assert points["points"] == len(g)
+        assert points["x"] == pytest.approx(_range(g["wall_time_s"]))
+        assert points["y"] == pytest.approx(_range(g["pareto_error"].clip(lower=1e-4)))
+        assert f"{angle:g}°" in ax["title"]
 
 
 @pytest.mark.slow

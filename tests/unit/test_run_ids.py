@@ -13,3 +13,11 @@ def test_a_neutral_numerics_key_stays_out_of_the_id_and_any_other_value_enters(c
     assert physics(switched)["sph"]["av_switch"] == "balsara"
     assert run_id(switched) != run_id(neutral)
     assert run_id(compose(base)) == run_id(neutral)
+
+
+def test_the_updated_materials_key_keeps_the_ids_of_runs_before_it(compose):
+    base = ["scene=impact", "fidelity=test", "sph.solid=total_lagrangian"]
+    assert "updated_materials" not in physics(compose(base))["sph"]
+    grain_updated = compose(base + ["sph.updated_materials=[abrasive]"])
+    assert physics(grain_updated)["sph"]["updated_materials"] == ["abrasive"]
+    assert run_id(grain_updated) != run_id(compose(base))

@@ -114,11 +114,30 @@ def test_a_grain_too_small_to_span_m_stays_updated_and_a_lattice_corner_stays_bo
     assert (body[64:68] == body[64]).all() and body[64] not in (-1, body[0])
 
 
+def test_a_material_named_in_updated_materials_stays_updated(material):
+    """sph.updated_materials: a total-Lagrangian coating under an updated grain."""
+    zro2, grain = material("zro2"), material("abrasive")
+    a = lattice([0.0, 0.0], [4 * DX, 4 * DX], DX)
+    x = np.concatenate([a, a + [6 * DX, 0.0]])
+    mat = np.repeat([0, 1], len(a))
+    pt = Particles.create(x, np.zeros_like(x), zro2.density * DX**2, zro2.density, mat)
+    solver = Solver(pt, [zro2, grain], DX, Numerics(**TL, updated_materials=["abrasive"]))
+    body = solver.body[np.argsort(solver.particles.pid)]
+    assert (body[:16] == body[0]).all() and body[0] >= 0
+    assert (body[16:] == -1).all()
+    with pytest.raises(ConfigError, match=r"^sph\.updated_materials: allowed names of the "
+                                          r"scene's materials \['zro2', 'abrasive'\], got 'water'$"):
+        Solver(pt, [zro2, grain], DX, Numerics(**TL, updated_materials=["water"]))
+
+
 def test_a_wrong_formulation_is_refused_in_one_line():
     with pytest.raises(ConfigError, match=r"sph.solid: .*total_lagrangian"):
         numerics_from_config({"solid": "lagrangian"})
     with pytest.raises(ConfigError, match=r"sph.tl_hourglass"):
         numerics_from_config({"tl_hourglass": -1.0})
+    with pytest.raises(ConfigError, match=r"^sph\.updated_materials: allowed a list of material "
+                                          r"names, got 'abrasive'$"):
+        numerics_from_config({"updated_materials": "abrasive"})
 
 
 def test_contact_penalty_is_a_spring_within_a_spacing(material):

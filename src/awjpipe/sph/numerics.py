@@ -1,6 +1,6 @@
 """Numerical settings of the SPH core, validated with one-line errors."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from awjpipe.checks import ConfigError, choice, integer, known_keys, number
 from awjpipe.sph.choices import (AV_SWITCHES, INTERFACE_VISCOSITY, KERNELS, SOLID_FORMULATIONS,
@@ -29,6 +29,8 @@ class Numerics:
     strain_free_speed: str = "bulk"  # CFL speed of solids with L = 0 by construction
     solid: str = "updated"           # formulation of the solids: updated | total_lagrangian
     tl_hourglass: float = 1.0        # Ganzenmueller's alpha in total-Lagrangian solids
+    # the solid materials that stay updated-Lagrangian under solid = total_lagrangian
+    updated_materials: list[str] = field(default_factory=list)
 
 
 def numerics_from_config(cfg, prefix="sph") -> Numerics:
@@ -61,7 +63,15 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
         solid=choice(cfg, "solid", prefix, SOLID_FORMULATIONS, default=d.solid),
         tl_hourglass=number(cfg, "tl_hourglass", prefix, low=0, high=100,
                             default=d.tl_hourglass),
+        updated_materials=_names(cfg, "updated_materials", prefix),
     )
+
+
+def _names(cfg, key, prefix):
+    value = cfg.get(key) or []
+    if not (isinstance(value, (list, tuple)) and all(isinstance(v, str) and v for v in value)):
+        raise ConfigError(f"{prefix}.{key}: allowed a list of material names, got {value!r}")
+    return list(value)
 
 
 def _flag(cfg, key, prefix, default):

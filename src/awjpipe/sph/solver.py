@@ -36,7 +36,8 @@ from awjpipe.sph.guards import FIELDS_CHECKED, first_nonfinite
 from awjpipe.sph.kernels import SUPPORT, kernel_id, kernel_w
 from awjpipe.sph.neighbours import CellGrid, closest_pair, max_displacement, neighbour_list
 from awjpipe.sph.time_step import mark_strain_free, time_step
-from awjpipe.sph.total_lagrangian import ReferenceBodies, total_lagrangian_rates
+from awjpipe.sph.total_lagrangian import (ReferenceBodies, total_lagrangian_materials,
+                                          total_lagrangian_rates)
 
 
 # particles below which sph.threads = 0 runs on one thread, by OpenMP wait policy: there
@@ -133,10 +134,10 @@ class Solver:
                      particles.damage, particles.dp, particles.eps_p, particles.eps_rate,
                      particles.p, particles.c, False)
         self._build_neighbours()
-        if numerics.solid == "total_lagrangian" and (
-                self.table[particles.mat, P.STRENGTH] != P.STRENGTH_NONE).any():
+        bonded = total_lagrangian_materials(numerics, materials)
+        if bonded[particles.mat].any():
             self.reference = ReferenceBodies(particles, self.table, self.nbr, self.nnb,
-                                             self.kid, self.h)
+                                             self.kid, self.h, bonded)
             self.body = self.reference.body_of(n)
 
     def __getstate__(self):

@@ -50,6 +50,7 @@ import math
 
 import numpy as np
 
+from awjpipe.checks import ConfigError
 from awjpipe.jit import njit, pjit, prange
 from awjpipe.materials import params as P
 from awjpipe.materials.elastic import young_modulus
@@ -65,14 +66,26 @@ from awjpipe.sph.tensor import inverse3
 SPAN_FLOOR = (0.0, 0.0, 0.068, 0.0105)
 
 
+def total_lagrangian_materials(numerics, materials):
+    """Per material (solver order): whether it is a total-Lagrangian solid, i.e. a
+    solid under sph.solid = total_lagrangian and not in sph.updated_materials."""
+    names = [m.name for m in materials]
+    unknown = sorted(set(numerics.updated_materials) - set(names))
+    if unknown:
+        raise ConfigError(f"sph.updated_materials: allowed names of the scene's materials "
+                          f"{names}, got {unknown[0]!r}")
+    return np.array([numerics.solid == "total_lagrangian" and m.row[P.STRENGTH] != P.STRENGTH_NONE
+                     and m.name not in numerics.updated_materials for m in materials], np.bool_)
+
+
 class ReferenceBodies:
     """The bonds of the solids, in reference indices r (the order of `ref_pid`), and what
     the step needs of them. `current[r]` is reference particle r's index in the solver's
     particle arrays (-1 once removed); `active[r]` is false for a fragment."""
 
-    def __init__(self, pt, table, nbr, nnb, kid, h):
+    def __init__(self, pt, table, nbr, nnb, kid, h, bonded):
         dim = pt.dim
-        solid = table[pt.mat, P.STRENGTH] != P.STRENGTH_NONE
+        solid = bonded[pt.mat]
         i_idx = np.repeat(np.arange(pt.n), nnb)
         j_idx = nbr[np.arange(nbr.shape[1])[None, :] < nnb[:, None]]
         r = np.linalg.norm(pt.x[i_idx] - pt.x[j_idx], axis=1)
