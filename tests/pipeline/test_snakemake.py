@@ -123,8 +123,8 @@ def _range(values, scale=1.0):
 def test_the_profile_depth_and_library_figures_show_their_data(pipeline):
     """Each figure's plotted series read back against the file it was drawn from: the
     profiles by angle and by concentration (two-scale, one line per value at the last
-    time), in time (one line per time), depth against V_z (the fitted depths) and the
-    impact library (removal per speed)."""
+    time), in time (one line per time), depth against V_z (the fitted depths), the 90°
+    pit's top view and sections, and the impact library (removal per speed)."""
     out, _ = pipeline
     figures, two = out / "test" / "figures", out / "test" / "two_scale"
     profiles = _shown(figures / "profiles_by_angle.png")[0]
@@ -161,6 +161,17 @@ def test_the_profile_depth_and_library_figures_show_their_data(pipeline):
         points = next(line for line in depth["lines"] if line["points"] == ds.sizes["angle"])
         assert points["x"] == pytest.approx(_range(vz))
         assert points["y"] == pytest.approx(_range(ds["depth_mean"], 1e6))
+    run = next(r for r, point in plan("test", [1])["cases"]["B"] if point["angle_deg"] == 90.0)
+    top, section, sph = _shown(figures / "pit_top_view.png")[:3]
+    with xr.open_dataset(two / "cases" / "B" / "runs" / run / "profiles.nc") as ds:
+        last = ds.isel(snapshot=-1)
+        assert top["images"][0]["values"] == pytest.approx(_range(last["top_view_depth"], 1e6))
+        line = _line(section, "section y = 0 (1D scheme)")
+        assert line["y"] == pytest.approx(_range(last["height_two_scale"], 1e6))
+        assert f"{float(last['max_depth_two_scale']) * 1e6:.0f} µm" in section["title"]
+    with xr.open_dataset(out / "test" / "cases" / "B" / "runs" / run / "profiles.nc") as ds:
+        line = _line(sph, "physical criterion")
+        assert line["y"] == pytest.approx(_range(ds["height_physical"].isel(snapshot=-1), 1e6))
     library = _shown(figures / "impact_library.png")[0]
     with xr.open_dataset(two / "impact_table.nc") as ds:
         crit = ds.attrs["criterion"]
