@@ -94,6 +94,6 @@ def verdicts_table_stage(choice_csvs, csv_path):
             raise InputError(f"{path}: missing")
         rows[choice] = pd.read_csv(path).iloc[0]
     table = verdicts_table(rows)
-    with atomic_path(csv_path) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    with atomic_path(csv_path) as tmp:   # eta in full: the default's is the pipeline's own
+        table.to_csv(tmp, index=False)
     return table
