@@ -5,7 +5,8 @@ import json
 
 import pytest
 
-from awjpipe.twoscale.study import table_stage
+from awjpipe.config.compose import compose_config
+from awjpipe.twoscale.study import table_stage, variant_config
 
 
 def point(root, variant, library_s, depth, width, x, volume):
@@ -36,3 +37,16 @@ def test_errors_verdict_and_front(tmp_path):
     front = t.xs(90.0, level="angle_deg")["on_pareto_front"]
     assert front["default"] and front["coarse"] and not front["slow_and_poor"]
     assert (tmp_path / "table.csv").read_text().startswith("variant,")
+
+
+def test_a_variant_with_scene_overrides_composes_with_the_fidelitys_process():
+    """The patch variant's scene.* and impact.* overrides compose (on the impact scene),
+    and the evolution keeps the fidelity's settings but the variant's CFL."""
+    variant = {"overrides": ["scene.patch_width=12", "impact.sequence.patch_width=12",
+                             "sph.solid=total_lagrangian"], "cfl": 0.25}
+    cfg = variant_config("test", variant)
+    plain = compose_config(["fidelity=test"])
+    assert cfg["scene"]["patch_width"] == 12 and cfg["sph"]["solid"] == "total_lagrangian"
+    assert cfg["process"]["cfl"] == 0.25
+    assert {**cfg["process"], "cfl": plain["process"]["cfl"]} == plain["process"]
+    assert cfg["analysis"] == plain["analysis"] and cfg["fidelity"] == plain["fidelity"]

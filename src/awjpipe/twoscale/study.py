@@ -21,12 +21,21 @@ import pandas as pd
 import xarray as xr
 
 from awjpipe.analysis.speed_vs_error import pareto_front
+from awjpipe.config.compose import compose_config
 from awjpipe.io.atomic import atomic_path, timing_path, write_json
 from awjpipe.twoscale.pits import evolve_stage
 from awjpipe.twoscale.stages import calibrate_stage
 
 METRICS = ("max_depth", "width", "x_deepest", "removed_volume")
 TARGET = 0.10
+
+
+def variant_config(fidelity, variant):
+    """The resolved config of a two-scale study variant (plan.two_scale_study_plan's):
+    the study's fidelity, the variant's overrides of its library (fidelity, sph, scene
+    and impact keys, so composed on the impact scene) and its evolution's CFL."""
+    return compose_config(["scene=impact", f"fidelity={fidelity}", *variant["overrides"],
+                           f"process.cfl={variant['cfl']}"])
 
 
 def point_stage(table, footprints, cfg, point_path):
