@@ -146,13 +146,6 @@ def TWO_SCALE_STUDY():
     return two_scale_study_plan(STUDY_FILE, study_fidelity(STUDY_FILE))
 
 
-def two_scale_study_footprints(wildcards):
-    """Case B's footprints at the study's fidelity (the pipeline's at that fidelity)."""
-    fidelity = study_fidelity(STUDY_FILE)
-    runs = sorted({run for run, _ in plan(fidelity)["cases"]["B"]})
-    return [f"{ROOT}/{fidelity}/two_scale/footprints/{run}.nc" for run in runs]
-
-
 @functools.cache
 def study_case_runs():
     """Every case's runs at the study's fidelity (the pipeline's, its default seeds)."""
@@ -160,10 +153,15 @@ def study_case_runs():
     return {case: sorted({run for run, _ in cases[case]}) for case in "ABC"}
 
 
-def study_case_footprints():
-    fidelity = study_fidelity(STUDY_FILE)
-    runs = sorted({run for case in study_case_runs().values() for run in case})
-    return [f"{ROOT}/{fidelity}/two_scale/footprints/{run}.nc" for run in runs]
+def study_case_footprints(cases="ABC"):
+    """The pipeline's footprints of `cases` at the study's fidelity."""
+    runs = sorted({run for case in cases for run in study_case_runs()[case]})
+    return [f"{ROOT}/{study_fidelity(STUDY_FILE)}/two_scale/footprints/{run}.nc" for run in runs]
+
+
+def two_scale_study_footprints(wildcards):
+    """Case B's footprints: those the study's two-scale points evolve."""
+    return study_case_footprints("B")
 
 
 def error_budget_choices():
