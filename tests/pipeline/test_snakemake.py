@@ -259,6 +259,16 @@ def test_speed_vs_error_study_table_and_figure(study):
         points = next(c for c in ax["collections"] if c["label"] == "variant")
         assert points["points"] == len(g)
         assert points["x"] == pytest.approx(_range(g["wall_time_s"]))
+    # the convergence figure: per metric the spacing ladder's runs against dx
+    spacing_90 = spacing[spacing["angle_deg"] == 90.0]
+    for ax, (key, scale) in zip(_shown(study / "convergence.png"),
+                                (("damage_depth", 1e6), ("damaged_mass", 1.0))):
+        line = next(ln for ln in ax["lines"] if ln["label"].startswith("spacing, 90 deg"))
+        assert line["points"] == len(spacing_90)
+        assert line["x"] == pytest.approx(_range(spacing_90["dx_m"], 1e6))
+        assert line["y"] == pytest.approx(_range(spacing_90[key], scale))
+        assert ax["xlabel"] == "particle spacing dx [µm]" and ax["ylabel"].startswith(
+            key.replace("_", " "))
     summary = pd.read_csv(study / "summary.csv")
     assert list(summary["variant"]) == ["test"] and summary["wall_time_s"].iloc[0] > 0
     # the verification scene with each variant's numerics: spacings share the default's

@@ -3,7 +3,8 @@ and describes every key; a key without a description makes the check fail."""
 
 from pathlib import Path
 
-from awjpipe.config.reference import keys_of, reference, sph_allowed, undescribed
+from awjpipe.config.reference import (allowed_for, checked_ranges, keys_of, reference,
+                                      sph_allowed, undescribed)
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -52,6 +53,48 @@ def test_a_key_without_a_description_is_named(tmp_path):
 def test_the_sph_group_states_the_range_its_validator_enforces():
     assert sph_allowed("cfl") == "a number in (0, 1]"
     assert sph_allowed("kernel") == "cubic_spline, wendland_c2"
+
+
+CHECKED = """from awjpipe.checks import choice, integer, number, numbers
+KINDS = {"b", "a"}
+
+
+def read(cfg, prefix="stage.inner"):
+    pre = "stage.local"
+    cfg, path = dict(cfg), "stage.path"
+    return (number(cfg, "rate", "stage", low=0, high=90, low_open=True),
+            integer(cfg, "count", prefix, low=1, high=2**4),
+            numbers(cfg, "part", pre, low=0, low_open=True),
+            choice(cfg, "kind", path, KINDS),
+            number(cfg, "each", f"materials.{cfg['name']}", low=0),
+            number(cfg, "bound", "stage", low=cfg["low"]))
+"""
+
+
+def test_the_allowed_values_are_read_from_the_checks_that_read_the_key(tmp_path, monkeypatch):
+    (tmp_path / "fakepkg").mkdir()
+    (tmp_path / "fakepkg" / "__init__.py").write_text("")
+    (tmp_path / "fakepkg" / "stage.py").write_text(CHECKED)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    ranges = checked_ranges(tmp_path / "fakepkg")
+    assert ranges == {"stage.rate": {"fakepkg.stage": "(0, 90]"},
+                      "stage.inner.count": {"fakepkg.stage": "integers in [1, 16]"},
+                      "stage.local.part": {"fakepkg.stage": "a list of numbers in (0, inf)"},
+                      "stage.path.kind": {"fakepkg.stage": "a | b"},
+                      "materials.*.each": {"fakepkg.stage": "[0, inf)"}}
+    # a bound that only a run knows is left out, not guessed
+    assert "stage.bound" not in ranges
+    assert allowed_for("material", "zro2", "each", ranges) == "[0, inf)"
+    assert allowed_for("stage", "x", "rate", ranges) == "(0, 90]"
+
+
+def test_where_scenes_check_a_key_apart_each_option_states_its_own():
+    ranges = checked_ranges()
+    assert allowed_for("scene", "taylor", "speed", ranges) == "(0, 1000]"
+    assert allowed_for("scene", "awj", "speed", ranges) == "(0, 2000]"
+    assert allowed_for("scene", "awj", "angle", ranges) == "(0, 90]"
+    assert allowed_for("process/path", "raster", "speed_m_s", ranges) == "(0, inf)"
+    assert allowed_for("material", "zro2", "eos.kind", ranges) == "gruneisen | linear | polynomial"
 
 
 def test_every_key_of_the_configuration_is_described():

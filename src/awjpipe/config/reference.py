@@ -7,12 +7,16 @@ or the comment block right above it. A key that has none takes the comment of th
 field in the group's structured schema (config/store.py, sph/numerics.py), then that of
 the same key in another option of the group. The allowed values come from the JSON
 schema of the Snakemake config, from the one-line error that the `sph` group's
-validator gives for a value of the wrong kind, and from a group's own options.
+validator gives for a value of the wrong kind, and, for the other groups, from the
+range checks in the code that reads the key (`checked_ranges`: each call of
+awjpipe.checks' number, integer, numbers or choice whose key and prefix it can read).
 
     python -m awjpipe.config.reference > docs/config.md
 """
 
 import ast
+import fnmatch
+import importlib
 import inspect
 import re
 import sys
@@ -22,7 +26,8 @@ from pathlib import Path
 import yaml
 
 from awjpipe import CONF_DIR, scene_registry
-from awjpipe.checks import ConfigError
+from awjpipe.checks import ConfigError, _range
+from awjpipe.source_files import PACKAGE_DIR
 
 KEY = re.compile(r"^(?P<indent> *)(?P<key>[A-Za-z_][\w.@/-]*)\s*:(?:\s+|$)(?P<rest>.*)$")
 COMMENT = re.compile(r"^(?P<indent> *)#\s?(?P<text>.*)$")
@@ -144,6 +149,114 @@ def sph_allowed(key):
     return ""
 
 
+CHECKS = {"number", "integer", "numbers", "choice"}
+# the dotted root that a group's keys are read under (material: materials.<name>)
+PACKAGE = {"material": "materials.*"}
+
+
+def _literal_prefixes(func):
+    """{name: str} of a function's names that hold a literal prefix: a parameter's string
+    default, `pre = "process.path"` or `cfg, pre = ..., "process.strip"`, and the
+    literal of `pre = prefix or f"materials.{name}"`."""
+    out = {}
+    args = func.args.args[len(func.args.args) - len(func.args.defaults):]
+    for arg, default in zip(args, func.args.defaults):
+        if isinstance(default, ast.Constant) and isinstance(default.value, str):
+            out[arg.arg] = default.value
+    for node in ast.walk(func):
+        if not isinstance(node, ast.Assign) or len(node.targets) != 1:
+            continue
+        target, value = node.targets[0], node.value
+        pairs = (zip(target.elts, value.elts)
+                 if isinstance(target, ast.Tuple) and isinstance(value, ast.Tuple)
+                 else [(target, value)])
+        for t, v in pairs:
+            if isinstance(v, ast.BoolOp):
+                v = v.values[-1]
+            text = _pattern(v, out)
+            if isinstance(t, ast.Name) and text is not None:
+                out[t.id] = text
+    return out
+
+
+def _pattern(node, names):
+    """A prefix argument as text, with `*` for what only a run knows; None if unknown."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return node.value
+    if isinstance(node, ast.Name):
+        return names.get(node.id)
+    if isinstance(node, ast.JoinedStr):
+        parts = [_pattern(v.value, names) if isinstance(v, ast.FormattedValue) else v.value
+                 for v in node.values]
+        return "".join("*" if p is None else p for p in parts)
+    return None
+
+
+def _allowed_text(kind, call, namespace):
+    """The allowed values a check call enforces, as its error states them; None where
+    they depend on a run's values."""
+    def value(node):
+        return eval(compile(ast.Expression(node), "<check>", "eval"), namespace)  # noqa: S307
+    try:
+        if kind == "choice":
+            return " | ".join(map(str, sorted(value(call.args[3]), key=str)))
+        kw = {k.arg: value(k.value) for k in call.keywords
+              if k.arg in ("low", "high", "low_open", "high_open")}
+    except Exception:   # a bound that a local variable holds
+        return None
+    span = _range(kw.get("low"), kw.get("high"), kw.get("low_open", False),
+                  kw.get("high_open", False))
+    if kind == "integer":
+        lo, hi = kw.get("low"), kw.get("high")
+        return f"integers in [{lo:g}, {'inf' if hi is None else f'{hi:g}'}]"
+    return f"a list of numbers in {span}" if kind == "numbers" else span
+
+
+def checked_ranges(package_dir=PACKAGE_DIR):
+    """{dotted key (may hold `*`): {module: allowed}} from every check call in the
+    package whose key is a literal and whose prefix `_pattern` can read."""
+    found = {}
+    for path in sorted(Path(package_dir).rglob("*.py")):
+        module = ".".join(path.relative_to(Path(package_dir).parent).with_suffix("").parts)
+        if module in ("awjpipe.checks", __name__):
+            continue
+        tree = ast.parse(path.read_text())
+        namespace = None
+        for func in (n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)):
+            names = _literal_prefixes(func)
+            for call in ast.walk(func):
+                kind = getattr(call.func, "id", None) if isinstance(call, ast.Call) else None
+                if kind not in CHECKS or len(call.args) < 3:
+                    continue
+                key, prefix = call.args[1], _pattern(call.args[2], names)
+                if not (isinstance(key, ast.Constant) and isinstance(key.value, str) and prefix):
+                    continue
+                namespace = namespace or vars(importlib.import_module(module))
+                allowed = _allowed_text(kind, call, namespace)
+                if allowed:
+                    found.setdefault(f"{prefix}.{key.value}", {})[module] = allowed
+    return found
+
+
+def allowed_for(group, option, key, ranges):
+    """The allowed values of `key` in conf/<group>/<option>.yaml from `checked_ranges`;
+    where modules differ, the one named after the option (scene awj: the awj scene's),
+    else each with its module."""
+    head = key.split(".")[0]
+    full = key if head in ("scene", "fidelity", "sph", "materials", "analysis", "process",
+                           "impact") else f"{PACKAGE.get(group, group.replace('/', '.'))}.{key}"
+    hits = {}
+    for pattern, by_module in ranges.items():
+        if fnmatch.fnmatchcase(full, pattern):
+            hits.update(by_module)
+    distinct = set(hits.values())
+    if len(distinct) <= 1:
+        return next(iter(distinct), "")
+    own = [text for module, text in hits.items() if module.rsplit(".", 1)[-1] == option]
+    return own[0] if own else "; ".join(f"{text} ({module.rsplit('.', 1)[-1]})"
+                                        for module, text in sorted(hits.items()))
+
+
 def groups(conf_dir=CONF_DIR):
     """{group: {option: path}} of the Hydra groups under conf/, a group's `default`
     option first; the primary config.yaml as the group `config`."""
@@ -250,12 +363,14 @@ def snakemake_section(root):
             + "\n\n" + _table(["key", "default", "allowed", "description"], rows))
 
 
-def group_section(group, options, keys):
+def group_section(group, options, keys, ranges):
     """One group: its options and a table of its keys (one value column per option, or a
-    table per option where the group has many)."""
+    table per option where the group has many), with the values each key allows."""
     title = f"### `{group}`: " + ", ".join(f"`{o}`" for o in options)
     text = [title, ""]
-    allowed = sph_allowed if group == "sph" else (lambda key: "")
+
+    def allowed(option, key):
+        return sph_allowed(key) if group == "sph" else allowed_for(group, option, key, ranges)
     if len(options) <= COMBINED_UP_TO:
         text += [f"- `{o}`: {header(Path(p).read_text()) or '(no header)'}"
                  for o, p in options.items()]
@@ -265,15 +380,16 @@ def group_section(group, options, keys):
             for k in option_keys:
                 info.setdefault(k.name, k)
         values = {o: {k.name: k.value for k in ks} for o, ks in keys.items()}
+        only = next(iter(options)) if len(options) == 1 else None
         rows = [(f"`{n}`", *(f"`{values[o][n]}`" if n in values[o] else "" for o in options),
-                 allowed(n), info[n].description) for n in names]
+                 allowed(only, n), info[n].description) for n in names]
         text += ["", _table(["key", *options, "allowed", "description"], rows)]
     else:
         for option, path in options.items():
             text += [f"#### `{group}={option}`", "", header(Path(path).read_text()), ""]
-            rows = [(f"`{k.name}`", f"`{k.value}`", k.description)
+            rows = [(f"`{k.name}`", f"`{k.value}`", allowed(option, k.name), k.description)
                     for k in keys[option] if k.leaf]
-            text += [_table(["key", "value", "description"], rows) if rows
+            text += [_table(["key", "value", "allowed", "description"], rows) if rows
                      else "(sets no keys of its own)", ""]
     return "\n".join(text).rstrip()
 
@@ -298,9 +414,9 @@ def reference(root, conf_dir=CONF_DIR):
               _table(["key", "value", "description"], rows), "",
               "In the tables below a blank cell means that the option does not set the key: "
               "it takes it from the option it builds on or from the group's schema.", ""]
-    paths = groups(conf_dir)
+    paths, ranges = groups(conf_dir), checked_ranges()
     for group, keys in resolved.items():
-        parts += [group_section(group, paths[group], keys), ""]
+        parts += [group_section(group, paths[group], keys, ranges), ""]
     return "\n".join(parts).rstrip() + "\n"
 
 
