@@ -34,7 +34,10 @@ if ! command -v slurmd >/dev/null || ! command -v slurmdbd >/dev/null \
 fi
 
 HOST=$(hostname -s)
-CPUS=$(nproc)
+# Two job slots per core: the test DAG's jobs are seconds of Snakemake start-up around
+# runs of a second or two, so one slot per core left the cores half idle while both test
+# workers waited on the queue. Real sites give a node its real CPUs.
+CPUS=$((2 * $(nproc)))
 MEM_MB=$(awk '/MemTotal/ {print int($2 / 1024) - 512}' /proc/meminfo)
 mkdir -p "$STATE"/{ctld,slurmd} /etc/slurm /run/munge /var/log/munge /var/lib/munge /run/mysqld
 
@@ -102,6 +105,8 @@ JobAcctGatherType=jobacct_gather/linux
 AccountingStoreFlags=job_comment
 SchedulerType=sched/backfill
 SchedulerParameters=sched_interval=2
+# the node's CPUs as configured above, not as slurmd counts them
+SlurmdParameters=config_overrides
 NodeName=$HOST NodeAddr=127.0.0.1 CPUs=$CPUS RealMemory=$MEM_MB State=UNKNOWN
 PartitionName=local Nodes=$HOST Default=YES MaxTime=INFINITE State=UP
 CONF

@@ -142,21 +142,27 @@ def STUDY():
 
 
 @functools.cache
+def STUDY_FIDELITY():
+    """The study's fidelity: read once, since input functions ask for it per job."""
+    return study_fidelity(STUDY_FILE)
+
+
+@functools.cache
 def TWO_SCALE_STUDY():
-    return two_scale_study_plan(STUDY_FILE, study_fidelity(STUDY_FILE))
+    return two_scale_study_plan(STUDY_FILE, STUDY_FIDELITY())
 
 
 @functools.cache
 def study_case_runs():
     """Every case's runs at the study's fidelity (the pipeline's, its default seeds)."""
-    cases = plan(study_fidelity(STUDY_FILE))["cases"]
+    cases = plan(STUDY_FIDELITY())["cases"]
     return {case: sorted({run for run, _ in cases[case]}) for case in "ABC"}
 
 
 def study_case_footprints(cases="ABC"):
     """The pipeline's footprints of `cases` at the study's fidelity."""
     runs = sorted({run for case in cases for run in study_case_runs()[case]})
-    return [f"{ROOT}/{study_fidelity(STUDY_FILE)}/two_scale/footprints/{run}.nc" for run in runs]
+    return [f"{ROOT}/{STUDY_FIDELITY()}/two_scale/footprints/{run}.nc" for run in runs]
 
 
 def two_scale_study_footprints(wildcards):

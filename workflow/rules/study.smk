@@ -245,14 +245,14 @@ rule study_verdicts:
     input:
         table=f"{STUDY_OUT}/two_scale/{{variant}}/impact_table.nc",
         footprints=lambda w: study_case_footprints(),
-        calibration=f"{ROOT}/{study_fidelity(STUDY_FILE)}/two_scale/calibration.json",
+        calibration=f"{ROOT}/{STUDY_FIDELITY()}/two_scale/calibration.json",
         code=TWO_SCALE_CODE + ANALYSIS_CODE + ["src/awjpipe/analysis/claims.py"],
     output:
         f"{STUDY_OUT}/two_scale/{{variant}}/verdicts.csv",
         f"{STUDY_OUT}/two_scale/{{variant}}/verdicts.timing.json",
     params:
         variant=lambda w: TWO_SCALE_STUDY()["variants"][w.variant],
-        fidelity=study_fidelity(STUDY_FILE),
+        fidelity=STUDY_FIDELITY(),
         case_runs=lambda w: study_case_runs(),
     log:
         f"{STUDY_OUT}/logs/two_scale/{{variant}}_verdicts.log",
