@@ -68,8 +68,8 @@ def sacct(since):
 
 def sacct_once_listed(since, job_ids, wait_s=60.0):
     """sacct(since) once it lists every job of `job_ids` as ended: the accounting can
-    lag a job's end by seconds (an array task missing from sacct after submitit had
-    its result, 2026-12-17)."""
+    lag a job's end by seconds (an array task has been missing from sacct after
+    submitit had its result)."""
     deadline = time.time() + wait_s
     while True:
         jobs = sacct(since)
