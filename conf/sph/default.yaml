@@ -18,6 +18,7 @@ gradient_correction: false # corrected kernel gradient for solids: grad v, conti
 hourglass: 0.0             # damping of solid velocity the gradient does not explain (docs/model.md, "Kernel-corrected solids")
 solid: updated             # formulation of the solids: updated | total_lagrangian (docs/model.md, "Total-Lagrangian solids")
 tl_hourglass: 1.0          # Ganzenmueller's alpha: total-Lagrangian bonds pulled towards what F predicts (0 = off)
+tl_gradient: linear        # total-Lagrangian reference gradient exact for linear | quadratic fields (docs/model.md, "Total-Lagrangian solids")
 updated_materials: []      # solid materials that stay updated-Lagrangian under solid: total_lagrangian (e.g. [abrasive])
 threads: 0                 # 0 = one thread below 500 particles (4000 with PASSIVE workers), all above
 strain_free_speed: bulk     # CFL speed of a solid that resolves no strain (a one-particle

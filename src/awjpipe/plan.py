@@ -31,7 +31,7 @@ IMPACT_KEYS = {"angles", "speeds", "seeds", "reference_speed", "sizes", "size_an
                "size_seeds", "sequence", "criterion", "law", "bootstrap"}
 # numerics keys newer than the first hashed runs, at the value that computes what a run
 # computed before the key existed: left out of a run's physics, so its id stays
-NEUTRAL_NUMERICS = {"av_switch": "none", "updated_materials": []}
+NEUTRAL_NUMERICS = {"av_switch": "none", "updated_materials": [], "tl_gradient": "linear"}
 STUDY_KEYS = {"name", "angles", "base", "reference", "default", "verification", "variants",
               "two_scale"}
 

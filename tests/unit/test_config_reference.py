@@ -59,6 +59,10 @@ CHECKED = """from awjpipe.checks import choice, integer, number, numbers
 KINDS = {"b", "a"}
 
 
+def layers(cfg, key, minimum=3, prefix="scene"):
+    return integer(cfg, key, prefix, low=minimum)
+
+
 def read(cfg, prefix="stage.inner"):
     pre = "stage.local"
     cfg, path = dict(cfg), "stage.path"
@@ -67,7 +71,18 @@ def read(cfg, prefix="stage.inner"):
             numbers(cfg, "part", pre, low=0, low_open=True),
             choice(cfg, "kind", path, KINDS),
             number(cfg, "each", f"materials.{cfg['name']}", low=0),
-            number(cfg, "bound", "stage", low=cfg["low"]))
+            number(cfg, "bound", "stage", low=cfg["low"]),
+            layers(cfg, "pulse"), layers(cfg, "width", minimum=8, prefix="stage"))
+
+
+def _row(cfg, pre):
+    for col, key in ((0, "x"), (1, "y")):
+        number(cfg, key, pre, low=0)
+
+
+def outer(cfg):
+    pre = "stage.outer"
+    _row(cfg, f"{pre}.row")
 """
 
 
@@ -81,7 +96,11 @@ def test_the_allowed_values_are_read_from_the_checks_that_read_the_key(tmp_path,
                       "stage.inner.count": {"fakepkg.stage": "integers in [1, 16]"},
                       "stage.local.part": {"fakepkg.stage": "a list of numbers in (0, inf)"},
                       "stage.path.kind": {"fakepkg.stage": "a | b"},
-                      "materials.*.each": {"fakepkg.stage": "[0, inf)"}}
+                      "materials.*.each": {"fakepkg.stage": "[0, inf)"},
+                      "scene.pulse": {"fakepkg.stage": "integers in [3, inf]"},
+                      "stage.width": {"fakepkg.stage": "integers in [8, inf]"},
+                      "stage.outer.row.x": {"fakepkg.stage": "[0, inf)"},
+                      "stage.outer.row.y": {"fakepkg.stage": "[0, inf)"}}
     # a bound that only a run knows is left out, not guessed
     assert "stage.bound" not in ranges
     assert allowed_for("material", "zro2", "each", ranges) == "[0, inf)"

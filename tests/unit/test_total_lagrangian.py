@@ -11,6 +11,7 @@ from awjpipe.scenes.parts.geometry import lattice
 from awjpipe.sph.numerics import Numerics, numerics_from_config
 from awjpipe.sph.particles import Particles
 from awjpipe.sph.solver import Solver
+from awjpipe.sph.total_lagrangian import QUADRATIC_BONDS_PER_TERM
 
 DX = 1.0e-5
 TL = dict(solid="total_lagrangian", threads=1)
@@ -46,6 +47,36 @@ def test_f_and_l_of_a_linear_motion_are_exact_to_the_free_surface(material, dim)
     # power of a unit strain at this rate, E / rho |B| [J/kg/s]
     unit_power = young_modulus(mats[0].row) / mats[0].density * np.abs(B).max()
     assert np.abs(solver.de_hourglass).max() < 1e-12 * unit_power
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_quadratic_gradient_gets_f_of_a_bent_block_exact_to_its_surface(material, dim):
+    """x = X + u(X), u quadratic (as in bending): with sph.tl_gradient = quadratic every
+    particle with enough bonds for the fit gets F = I + grad u, on the block's faces
+    too; the linear gradient misses it there, where the neighbourhood is one-sided."""
+    rng = np.random.default_rng(5)
+    C = 1e-2 / (6 * DX) * rng.normal(size=(dim, dim, dim))   # u_a = C_abc X_b X_c
+
+    def f_error(gradient):
+        pt, mats = block(material, dim, n=6)
+        solver = Solver(pt, mats, DX, Numerics(**TL, tl_gradient=gradient))
+        p, ref = solver.particles, solver.reference
+        p.x[ref.current] = ref.X + np.einsum("abc,nb,nc->na", C, ref.X, ref.X)
+        solver.rates()
+        expected = np.eye(dim) + np.einsum("abc,nc->nab", C + C.transpose(0, 2, 1), ref.X)
+        error = np.abs(ref.F[:, :dim, :dim] - expected).max(axis=(1, 2))
+        return error, ref.quadratic, np.diff(ref.start), ref.X
+
+    quadratic, fitted, bonds, X = f_error("quadratic")
+    linear, *_ = f_error("linear")
+    # the fit is made where there are enough bonds for its terms, on a face too
+    terms = dim + dim * (dim + 1) // 2
+    assert (fitted == (bonds >= QUADRATIC_BONDS_PER_TERM * terms)).all()
+    on_face = (X.min(axis=1) < DX) | (X.max(axis=1) > 5 * DX)
+    assert (fitted & on_face).any()
+    strain = np.abs(C).max() * 6 * DX
+    assert quadratic[fitted].max() < 1e-9 * strain
+    assert linear[fitted].max() > 0.1 * strain
 
 
 def test_hourglass_control_pulls_a_particle_back_to_what_f_predicts(material):

@@ -14,6 +14,7 @@ CORRECTED = ["sph=corrected"]
 FRICTIONLESS = ["sph=corrected_frictionless"]
 # total-Lagrangian solids (docs/model.md, "Total-Lagrangian solids")
 TOTAL_LAGRANGIAN = ["sph=total_lagrangian"]
+QUADRATIC = [*TOTAL_LAGRANGIAN, "sph.tl_gradient=quadratic"]
 
 
 def _run(compose, tmp_path, overrides):
@@ -74,8 +75,16 @@ def test_oscillating_plate_period_total_lagrangian(compose, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("numerics", [[], CORRECTED, TOTAL_LAGRANGIAN],
-                         ids=["standard", "corrected", "total_lagrangian"])
+def test_oscillating_plate_period_total_lagrangian_quadratic(compose, tmp_path):
+    """The quadratic reference gradient sees the bending strain to the plate's faces:
+    within 5 % at 8 layers (+4.0 %; +1.9 % at 16, docs/verification.md)."""
+    m = _run(compose, tmp_path, ["scene=oscillating_plate", *QUADRATIC])["period"]
+    assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("numerics", [[], CORRECTED, TOTAL_LAGRANGIAN, QUADRATIC],
+                         ids=["standard", "corrected", "total_lagrangian", "quadratic"])
 def test_rings_rebound_whole(compose, tmp_path, numerics):
     m = _run(compose, tmp_path, ["scene=rings", *numerics])
     assert m["first_rebound_time"]["passed"]

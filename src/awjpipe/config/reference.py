@@ -9,7 +9,8 @@ the same key in another option of the group. The allowed values come from the JS
 schema of the Snakemake config, from the one-line error that the `sph` group's
 validator gives for a value of the wrong kind, and, for the other groups, from the
 range checks in the code that reads the key (`checked_ranges`: each call of
-awjpipe.checks' number, integer, numbers or choice whose key and prefix it can read).
+awjpipe.checks' number, integer, numbers or choice, or of a scene's `layers`, whose key
+and prefix it can read).
 
     python -m awjpipe.config.reference > docs/config.md
 """
@@ -196,7 +197,8 @@ def _allowed_text(kind, call, namespace):
     """The allowed values a check call enforces, as its error states them; None where
     they depend on a run's values."""
     def value(node):
-        return eval(compile(ast.Expression(node), "<check>", "eval"), namespace)  # noqa: S307
+        expression = ast.fix_missing_locations(ast.Expression(node))
+        return eval(compile(expression, "<check>", "eval"), namespace)  # noqa: S307
     try:
         if kind == "choice":
             return " | ".join(map(str, sorted(value(call.args[3]), key=str)))
@@ -212,29 +214,82 @@ def _allowed_text(kind, call, namespace):
     return f"a list of numbers in {span}" if kind == "numbers" else span
 
 
+def _as_integer_check(call):
+    """scenes.parts.common.layers(cfg, key, minimum=3, prefix="scene") as the integer
+    check it makes; None where its arguments are not as written there."""
+    names = ("cfg", "key", "minimum", "prefix")
+    given = dict(zip(names, call.args)) | {k.arg: k.value for k in call.keywords}
+    if "cfg" not in given or "key" not in given:
+        return None
+    prefix = given.get("prefix", ast.Constant("scene"))
+    low = ast.keyword("low", given.get("minimum", ast.Constant(3)))
+    return ast.Call(ast.Name("integer"), [given["cfg"], given["key"], prefix], [low])
+
+
+def _loop_keys(func):
+    """{name: [str]} of the names a `for` loop of `func` binds to literal strings:
+    `for key in ("a", "b")` and `for col, key in ((A, "a"), (B, "b"))`."""
+    out = {}
+    for loop in (n for n in ast.walk(func) if isinstance(n, ast.For)):
+        items = loop.iter.elts if isinstance(loop.iter, (ast.Tuple, ast.List)) else []
+        targets = loop.target.elts if isinstance(loop.target, ast.Tuple) else [loop.target]
+        for k, target in enumerate(targets):
+            values = [(item.elts[k] if isinstance(item, ast.Tuple) else item) for item in items]
+            if isinstance(target, ast.Name) and values and all(
+                    isinstance(v, ast.Constant) and isinstance(v.value, str) for v in values):
+                out[target.id] = [v.value for v in values]
+    return out
+
+
+def _passed_prefixes(tree, functions):
+    """{(function, parameter): prefix} for a module's own functions whose callers in the
+    module pass one readable prefix (`_jh2_row(cfg, row, f"{pre}.jh2")`)."""
+    passed = {}
+    for caller in functions.values():
+        names = _literal_prefixes(caller)
+        for call in (n for n in ast.walk(caller) if isinstance(n, ast.Call)):
+            callee = functions.get(getattr(call.func, "id", None))
+            if callee is None:
+                continue
+            for param, arg in zip(callee.args.args, call.args):
+                text = _pattern(arg, names)
+                if text is not None:
+                    passed.setdefault((callee.name, param.arg), set()).add(text)
+    return {k: v.pop() for k, v in passed.items() if len(v) == 1}
+
+
 def checked_ranges(package_dir=PACKAGE_DIR):
     """{dotted key (may hold `*`): {module: allowed}} from every check call in the
-    package whose key is a literal and whose prefix `_pattern` can read."""
+    package whose key and prefix can be read: literals, a literal loop over keys, and a
+    prefix that the module's own callers pass in."""
     found = {}
     for path in sorted(Path(package_dir).rglob("*.py")):
         module = ".".join(path.relative_to(Path(package_dir).parent).with_suffix("").parts)
         if module in ("awjpipe.checks", __name__):
             continue
         tree = ast.parse(path.read_text())
-        namespace = None
-        for func in (n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)):
-            names = _literal_prefixes(func)
+        functions = {n.name: n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+        passed, namespace = _passed_prefixes(tree, functions), None
+        for func in functions.values():
+            names = {**{param: text for (name, param), text in passed.items()
+                        if name == func.name}, **_literal_prefixes(func)}
+            loops = _loop_keys(func)
             for call in ast.walk(func):
                 kind = getattr(call.func, "id", None) if isinstance(call, ast.Call) else None
+                if kind == "layers":
+                    call = _as_integer_check(call)
+                    kind = "integer" if call else None
                 if kind not in CHECKS or len(call.args) < 3:
                     continue
                 key, prefix = call.args[1], _pattern(call.args[2], names)
-                if not (isinstance(key, ast.Constant) and isinstance(key.value, str) and prefix):
+                keys = ([key.value] if isinstance(key, ast.Constant) and isinstance(key.value, str)
+                        else loops.get(getattr(key, "id", None), []))
+                if not (keys and prefix):
                     continue
                 namespace = namespace or vars(importlib.import_module(module))
                 allowed = _allowed_text(kind, call, namespace)
-                if allowed:
-                    found.setdefault(f"{prefix}.{key.value}", {})[module] = allowed
+                for name in keys if allowed else []:
+                    found.setdefault(f"{prefix}.{name}", {})[module] = allowed
     return found
 
 

@@ -20,3 +20,6 @@ STRAIN_FREE_SPEEDS = ("longitudinal", "bulk")
 
 # sph.solid: the formulation of the solids (sph/total_lagrangian.py)
 SOLID_FORMULATIONS = ("updated", "total_lagrangian")
+
+# sph.tl_gradient: what a total-Lagrangian bond's reference gradient is exact for
+TL_GRADIENTS = ("linear", "quadratic")

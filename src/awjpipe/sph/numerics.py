@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 
 from awjpipe.checks import ConfigError, choice, integer, known_keys, number
 from awjpipe.sph.choices import (AV_SWITCHES, INTERFACE_VISCOSITY, KERNELS, SOLID_FORMULATIONS,
-                                STRAIN_FREE_SPEEDS)
+                                STRAIN_FREE_SPEEDS, TL_GRADIENTS)
 
 
 @dataclass
@@ -29,6 +29,7 @@ class Numerics:
     strain_free_speed: str = "bulk"  # CFL speed of solids with L = 0 by construction
     solid: str = "updated"           # formulation of the solids: updated | total_lagrangian
     tl_hourglass: float = 1.0        # Ganzenmueller's alpha in total-Lagrangian solids
+    tl_gradient: str = "linear"      # total-Lagrangian reference gradient: linear | quadratic
     # the solid materials that stay updated-Lagrangian under solid = total_lagrangian
     updated_materials: list[str] = field(default_factory=list)
 
@@ -63,6 +64,7 @@ def numerics_from_config(cfg, prefix="sph") -> Numerics:
         solid=choice(cfg, "solid", prefix, SOLID_FORMULATIONS, default=d.solid),
         tl_hourglass=number(cfg, "tl_hourglass", prefix, low=0, high=100,
                             default=d.tl_hourglass),
+        tl_gradient=choice(cfg, "tl_gradient", prefix, TL_GRADIENTS, default=d.tl_gradient),
         updated_materials=_names(cfg, "updated_materials", prefix),
     )
 

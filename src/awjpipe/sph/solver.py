@@ -137,7 +137,7 @@ class Solver:
         bonded = total_lagrangian_materials(numerics, materials)
         if bonded[particles.mat].any():
             self.reference = ReferenceBodies(particles, self.table, self.nbr, self.nnb,
-                                             self.kid, self.h, bonded)
+                                             self.kid, self.h, bonded, numerics.tl_gradient)
             self.body = self.reference.body_of(n)
 
     def __getstate__(self):

@@ -11,9 +11,22 @@ the deformation gradient and its rate are
 
     F_i = sum_j V_j (x_j - x_i) (x) g_ij,   dF_i/dt = sum_j V_j (v_j - v_i) (x) g_ij,
 
-both exact for a linear field up to a free surface. The constitutive models stay the
-updated-Lagrangian ones: they take the velocity gradient L = dF/dt F^-1 (the Jaumann
-rate of the deviatoric stress, plasticity, damage) and the density rho_0 / det F
+both exact for a linear field up to a free surface. At a free surface the neighbourhood
+is one-sided, so a field with curvature (a bent plate's) comes out as if a distance of
+order h inside it. With sph.tl_gradient = quadratic, g_ij is instead the gradient row of
+the moving-least-squares fit of a quadratic (Belytschko et al., IJNME 37, 1994; Liu,
+Jun and Zhang, IJNMF 20, 1995) weighted by V_j W_ij,
+
+    g_ij = W_ij E A_i^-1 q(X_j - X_i) / h,   A_i = sum_j V_j W_ij q(X_j - X_i) q(X_j - X_i)^T,
+
+q(d) = (d, the products d_a d_b) / h and E the rows of the linear terms, exact for a
+quadratic field to the surface. A particle with too few bonds for the fit (a lattice
+corner; QUADRATIC_BONDS_PER_TERM) or a near-singular A_i keeps the linear g_ij. The
+force and energy below hold for any g_ij, so neither changes.
+
+The constitutive models stay the updated-Lagrangian ones: they take the velocity
+gradient L = dF/dt F^-1 (the Jaumann rate of the deviatoric stress, plasticity, damage)
+and the density rho_0 / det F
 (drho/dt = -rho tr L). The Cauchy stress sigma = s - p I becomes the first
 Piola-Kirchhoff stress P = J sigma F^-T, and
 
@@ -83,7 +96,7 @@ class ReferenceBodies:
     the step needs of them. `current[r]` is reference particle r's index in the solver's
     particle arrays (-1 once removed); `active[r]` is false for a fragment."""
 
-    def __init__(self, pt, table, nbr, nnb, kid, h, bonded):
+    def __init__(self, pt, table, nbr, nnb, kid, h, bonded, gradient="linear"):
         dim = pt.dim
         solid = bonded[pt.mat]
         i_idx = np.repeat(np.arange(pt.n), nnb)
@@ -105,6 +118,7 @@ class ReferenceBodies:
         self.volume = pt.mass[members] / pt.rho[members]
         self.mat = pt.mat[members].copy()
         self.kid, self.h, self.dim = int(kid), float(h), dim
+        self.quadratic_gradient = gradient == "quadratic"
         nb = self.partner.size
         self.intact = np.ones(nb, np.bool_)
         self.w0 = np.zeros(nb)
@@ -116,6 +130,7 @@ class ReferenceBodies:
         self.Fdot = np.zeros((members.size, 3, 3))
         self.Finv = np.zeros((members.size, 3, 3))
         self.PK = np.zeros((members.size, 3, 3))
+        self.quadratic = np.zeros(members.size, np.bool_)   # where g is the quadratic fit's
         self._correct()
         self.body = _bodies(self.start, self.partner, self.intact, self.active)
 
@@ -132,6 +147,10 @@ class ReferenceBodies:
                                  self.g_partner)
             lost = self.active & ~spans
             if not lost.any():
+                if self.quadratic_gradient:
+                    self.quadratic = _quadratic_gradients(
+                        self.X, self.volume, self.start, self.partner, self.intact, spans,
+                        self.kid, self.h, self.dim, self.g_own, self.g_partner)
                 return
             self.active &= spans
             _break_bonds_of(self.start, self.partner, self.active, self.intact)
@@ -226,6 +245,132 @@ def _corrections(X, volume, start, partner, intact, active, kid, h, dim, w0, g_o
                 g_own[b, a] = own
                 g_partner[b, a] = other
     return spans
+
+
+# |pivot| / max |diagonal| of A_i below which a particle keeps the linear gradient (a
+# degenerate set of bonds); and the bonds a fit needs per term of q. A face of the 2D
+# lattice has 12 bonds for the 5 terms and is fitted; with 7 (a lattice corner) the
+# oscillating plate's tip blew up within 200 steps, and with 10 a rim particle of the
+# colliding rings within 400
+QUADRATIC_PIVOT_FLOOR = 1e-6
+QUADRATIC_BONDS_PER_TERM = 2.4
+
+
+@njit
+def _basis(d, h, dim, q):
+    """q(d): the dim linear terms, then the dim (dim + 1) / 2 products, over h."""
+    for a in range(dim):
+        q[a] = d[a] / h
+    k = dim
+    for a in range(dim):
+        for b in range(a, dim):
+            q[k] = d[a] * d[b] / (h * h)
+            k += 1
+
+
+@njit
+def _linear_rows(A, dim, out):
+    """out = the first dim rows of A^-1 (A symmetric, by Gauss-Jordan with partial
+    pivoting; A is overwritten); the smallest |pivot| / max |diagonal|."""
+    n = A.shape[0]
+    scale = 0.0
+    for a in range(n):
+        scale = max(scale, abs(A[a, a]))
+    rhs = np.zeros((n, dim))
+    for a in range(dim):
+        rhs[a, a] = 1.0
+    smallest = np.inf
+    for c in range(n):
+        pivot = c
+        for r in range(c + 1, n):
+            if abs(A[r, c]) > abs(A[pivot, c]):
+                pivot = r
+        if pivot != c:
+            for k in range(n):
+                A[c, k], A[pivot, k] = A[pivot, k], A[c, k]
+            for k in range(dim):
+                rhs[c, k], rhs[pivot, k] = rhs[pivot, k], rhs[c, k]
+        smallest = min(smallest, abs(A[c, c]) / scale)
+        if A[c, c] == 0.0:
+            return 0.0
+        inv = 1.0 / A[c, c]
+        for k in range(n):
+            A[c, k] *= inv
+        for k in range(dim):
+            rhs[c, k] *= inv
+        for r in range(n):
+            if r != c and A[r, c] != 0.0:
+                m = A[r, c]
+                for k in range(n):
+                    A[r, k] -= m * A[c, k]
+                for k in range(dim):
+                    rhs[r, k] -= m * rhs[c, k]
+    for a in range(dim):   # A^-1 is symmetric: its first rows are rhs's columns
+        for k in range(n):
+            out[a, k] = rhs[k, a]
+    return smallest
+
+
+@njit
+def _quadratic_gradients(X, volume, start, partner, intact, spans, kid, h, dim, g_own,
+                         g_partner):
+    """Overwrite g_ij with the quadratic fit's where A_i is well conditioned (a row's
+    weights are all one particle's, so its F stays one fit); True where it is."""
+    n = X.shape[0]
+    nq = dim + dim * (dim + 1) // 2
+    rows = np.zeros((n, dim, nq))
+    good = np.zeros(n, np.bool_)
+    A = np.zeros((nq, nq))
+    q = np.zeros(nq)
+    d = np.zeros(dim)
+    for r in range(n):
+        if not spans[r]:
+            continue
+        A[:] = 0.0
+        count = 0
+        for b in range(start[r], start[r + 1]):
+            if not intact[b]:
+                continue
+            j = partner[b]
+            dist2 = 0.0
+            for a in range(dim):
+                d[a] = X[j, a] - X[r, a]
+                dist2 += d[a] ** 2
+            w = volume[j] * shape_w(kid, math.sqrt(dist2) / h)
+            _basis(d, h, dim, q)
+            for a in range(nq):
+                for c in range(nq):
+                    A[a, c] += w * q[a] * q[c]
+            count += 1
+        if count >= QUADRATIC_BONDS_PER_TERM * nq:
+            good[r] = _linear_rows(A, dim, rows[r]) >= QUADRATIC_PIVOT_FLOOR
+    for r in range(n):
+        for b in range(start[r], start[r + 1]):
+            j = partner[b]
+            if not intact[b]:
+                continue
+            dist2 = 0.0
+            for a in range(dim):
+                d[a] = X[j, a] - X[r, a]
+                dist2 += d[a] ** 2
+            w = shape_w(kid, math.sqrt(dist2) / h)
+            if good[r]:
+                _basis(d, h, dim, q)
+                for a in range(dim):
+                    g = 0.0
+                    for k in range(nq):
+                        g += rows[r, a, k] * q[k]
+                    g_own[b, a] = w * g / h
+            if good[j]:
+                for a in range(dim):
+                    d[a] = -d[a]
+                _basis(d, h, dim, q)
+                for a in range(dim):
+                    g = 0.0
+                    for k in range(nq):
+                        g += rows[j, a, k] * q[k]
+                    g_partner[b, a] = w * g / h
+    return good
 
 
 @njit
