@@ -1,6 +1,6 @@
 """The package's own files: the listing that the compose cache digests with the config
 tree (config/cache.py), the digest of the code that a checkpoint was written by
-(io/checkpoint.py), and the files a module runs, read from its imports (the code a
+(io/checkpoint.py; comments do not count), and the files a module runs, read from its imports (the code a
 Snakemake rule depends on). Free of the other packages and of numba, so that any of
 them, and the Snakefile, can use it."""
 
@@ -26,11 +26,13 @@ def files_under(root, suffix):
 
 @functools.cache
 def code_digest(code_dir=PACKAGE_DIR):
-    """sha256 (16 hex digits) over the package's Python files, path and bytes."""
+    """sha256 (16 hex digits) over the package's Python files: path and parsed code, so
+    that an edit to a comment or to the layout is not a change of code."""
     h = hashlib.sha256()
     for relative, path in files_under(code_dir, ".py"):
         with open(path, "rb") as f:
-            h.update(relative.encode() + b"\0" + f.read() + b"\0")
+            code = ast.dump(ast.parse(f.read()))
+        h.update(relative.encode() + b"\0" + code.encode() + b"\0")
     return h.hexdigest()[:16]
 
 

@@ -371,11 +371,11 @@ def test_editing_the_3d_duration_reruns_only_the_3d_run(pipeline):
 
 @pytest.mark.slow
 def test_editing_one_verification_scene_reruns_only_that_scene(pipeline):
-    """The module rewritten as it was: its time changes, its bytes do not, so a run on
-    another test worker that digests the package's code meanwhile sees the same code."""
+    """A comment added: Snakemake reruns on it, and a checkpointed run on another test
+    worker meanwhile sees the same code digest (source_files.code_digest)."""
     _, cfg = pipeline
     jobs = plan_after_edit(cfg, "src/awjpipe/scenes/verification/jh2_point.py",
-                           lambda text: text)
+                           lambda text: text + b"# edited by test\n")
     assert jobs == {"verify": 1, "verification_summary": 1, "all": 1}
 
 

@@ -4,7 +4,7 @@ import reruns that scene's runs."""
 
 import pytest
 
-from awjpipe.source_files import code_of
+from awjpipe.source_files import code_digest, code_of
 
 
 def _tree(root, modules):
@@ -69,3 +69,14 @@ def test_a_benchmark_takes_the_benchmark_helpers_it_imports(tmp_path):
     script.write_text("def main():\n    from benchmarks.block import make\n")
     assert code_of(str(script), src=src) == sorted(["benchmarks/block.py", str(script),
                                                     "src/awjpipe/sph/solver.py"])
+
+
+def test_the_code_digest_changes_with_the_code_and_not_with_a_comment(tmp_path):
+    (tmp_path / "pkg").mkdir()
+    module = tmp_path / "pkg" / "term.py"
+    module.write_text("def rate(x):\n    return 2.0 * x\n")
+    before = code_digest.__wrapped__(tmp_path / "pkg")
+    module.write_text("def rate(x):   # a comment\n\n    return 2.0 * x\n")
+    assert code_digest.__wrapped__(tmp_path / "pkg") == before
+    module.write_text("def rate(x):\n    return 2.0000000000000004 * x\n")
+    assert code_digest.__wrapped__(tmp_path / "pkg") != before
