@@ -241,7 +241,7 @@ def _loop_keys(func):
     return out
 
 
-def _passed_prefixes(tree, functions):
+def _passed_prefixes(functions):
     """{(function, parameter): prefix} for a module's own functions whose callers in the
     module pass one readable prefix (`_jh2_row(cfg, row, f"{pre}.jh2")`)."""
     passed = {}
@@ -269,7 +269,7 @@ def checked_ranges(package_dir=PACKAGE_DIR):
             continue
         tree = ast.parse(path.read_text())
         functions = {n.name: n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
-        passed, namespace = _passed_prefixes(tree, functions), None
+        passed, namespace = _passed_prefixes(functions), None
         for func in functions.values():
             names = {**{param: text for (name, param), text in passed.items()
                         if name == func.name}, **_literal_prefixes(func)}
