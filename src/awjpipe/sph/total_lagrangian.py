@@ -355,22 +355,24 @@ def _quadratic_gradients(X, volume, start, partner, intact, spans, kid, h, dim, 
                 dist2 += d[a] ** 2
             w = shape_w(kid, math.sqrt(dist2) / h)
             if good[r]:
-                _basis(d, h, dim, q)
-                for a in range(dim):
-                    g = 0.0
-                    for k in range(nq):
-                        g += rows[r, a, k] * q[k]
-                    g_own[b, a] = w * g / h
+                _fitted_gradient(rows[r], d, h, dim, w, q, g_own[b])
             if good[j]:
                 for a in range(dim):
                     d[a] = -d[a]
-                _basis(d, h, dim, q)
-                for a in range(dim):
-                    g = 0.0
-                    for k in range(nq):
-                        g += rows[j, a, k] * q[k]
-                    g_partner[b, a] = w * g / h
+                _fitted_gradient(rows[j], d, h, dim, w, q, g_partner[b])
     return good
+
+
+@njit
+def _fitted_gradient(rows, d, h, dim, w, q, out):
+    """out = W E A^-1 q(d) / h: the gradient weight of a fitted particle's bond along d
+    (rows = E A^-1, w = W of the bond, q scratch)."""
+    _basis(d, h, dim, q)
+    for a in range(dim):
+        g = 0.0
+        for k in range(q.size):
+            g += rows[a, k] * q[k]
+        out[a] = w * g / h
 
 
 @njit
