@@ -9,7 +9,13 @@
 #   snakemake benchmarks --cores 2                  # the benchmarks (10-16 min)
 #   snakemake all --workflow-profile workflow/profiles/slurm   # on a SLURM cluster
 
+import os
+
 from snakemake.utils import validate
+
+# the configs are the working folder's conf/, which the rules' inputs name (`snakemake -d`
+# runs on another copy); set, not read, before awjpipe is imported (its jobs inherit it)
+os.environ.update(AWJPIPE_CONF_DIR=os.path.abspath("conf"))
 
 from awjpipe.plan import impact_plan, plan
 from awjpipe.config.compose import compose_config

@@ -7,6 +7,7 @@ fixtures are put in one xdist group, so that one worker builds that fixture once
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import warnings
@@ -95,10 +96,30 @@ def planned_jobs(text):
     return jobs
 
 
+def working_copy(root):
+    """A working folder for Snakemake (`snakemake -d`) with its own copy of conf/ and
+    the rest of the repository linked, src/ included: a test may edit its configs while
+    tests on other workers compose the repository's."""
+    root.mkdir()
+    for entry in REPO.iterdir():
+        if entry.name not in (".git", ".snakemake", "results", "conf"):
+            (root / entry.name).symlink_to(entry)
+    shutil.copytree(REPO / "conf", root / "conf")
+    return root
+
+
+def workdir(cfg):
+    """The working folder that `cfg` (a fixture's Snakemake arguments) runs in."""
+    return Path(cfg[cfg.index("--directory") + 1])
+
+
 @pytest.fixture(scope="session")
 def pipeline(tmp_path_factory):
-    """The whole DAG at the test fidelity (and the 3D run), local, on 2 cores."""
-    out = tmp_path_factory.mktemp("pipe") / "results"
-    cfg = ["--config", "fidelity=test", "verification=jh2_point", f"out={out}"]
+    """The whole DAG at the test fidelity (and the 3D run), local, on 2 cores, in a
+    working copy (the tests that edit a config edit its copy)."""
+    root = tmp_path_factory.mktemp("pipe")
+    out = root / "results"
+    cfg = ["--directory", str(working_copy(root / "work")),
+           "--config", "fidelity=test", "verification=jh2_point", f"out={out}"]
     snakemake("all", "sph_3d", "--cores", "2", *cfg)
     return out, cfg

@@ -117,6 +117,7 @@ def slurm_run(tmp_path_factory, pipeline):
     """The test DAG on SLURM: first run with one simulation cancelled, then the rerun."""
     local, cfg = pipeline
     out = tmp_path_factory.mktemp("slurm") / "results"
+    cfg = cfg[cfg.index("--config"):]   # in the repository, as a user runs it
     cfg = [c if not c.startswith("out=") else f"out={out}" for c in cfg]
     since = datetime.now().strftime("%Y-%m-%dT%H:%M:%S")
     first = subprocess.Popen([sys.executable, "-m", "snakemake", "all", *PROFILE, *BY_SQUEUE, *cfg],

@@ -13,7 +13,7 @@ import xarray as xr
 
 from awjpipe import scene_registry
 from awjpipe.plan import impact_plan, plan
-from conftest import REPO, planned_jobs, snakemake
+from conftest import REPO, planned_jobs, snakemake, workdir
 FIGURES = ["pit_top_view", "profiles_by_angle", "depth_vs_vz", "profiles_by_concentration", "profiles_in_time",
            "erosion_rate_vs_angle", "verification_summary", "impact_library"]
 MODELS = ["sph_paper", "sph_physical", "two_scale", "two_scale_nozzle"]
@@ -332,9 +332,9 @@ def replace_once(text, old, new):
 
 
 def plan_after_edit(cfg, path, edit, target="all"):
-    """The dry-run plan of `target` with one config file edited (its bytes through
-    `edit`), then restored."""
-    path = REPO / path
+    """The dry-run plan of `target` with one file of the working copy edited (its bytes
+    through `edit`), then restored. Its conf/ is its own; src/ is the repository's."""
+    path = workdir(cfg) / path
     original, stat = path.read_bytes(), path.stat()
     try:
         path.write_bytes(edit(original))
