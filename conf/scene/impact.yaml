@@ -5,8 +5,9 @@ defaults:
   - /material@materials.water: water
   - /material@materials.abrasive: abrasive
   - /material@materials.zro2: zro2
-  # the AWJ scene's numerics (they pass the slip and spall scenes)
-  - override /sph@_global_.sph: corrected_frictionless
+  # the AWJ scene's numerics with total-Lagrangian solids under the quadratic reference
+  # gradient: they pass the plate, and the patch's absorbing sides (docs/decisions/0030)
+  - override /sph@_global_.sph: total_lagrangian_frictionless
   - _self_
 name: impact
 # 25 um: micro-abrasive blasting grit is "usually about 0.001 in" (alumina 10-50 um),

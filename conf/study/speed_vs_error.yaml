@@ -72,7 +72,8 @@ two_scale:
     ts_cells_10um: {process_dx: 10.0e-6, process_dx_3d: 20.0e-6}
     ts_cells_2.5um: {process_dx: 2.5e-6, process_dx_3d: 5.0e-6}
     ts_cfl_0.25: {cfl: 0.25}
-    ts_total_lagrangian: {solid: total_lagrangian}   # the coating and grain as total-Lagrangian bodies
+    ts_updated: {solid: updated}   # the coating and grain updated-Lagrangian (the default before decision 0030)
+    ts_linear_gradient: {tl_gradient: linear}   # the total-Lagrangian reference gradient exact for linear fields only
     # the former impact patch (12 x 5 grain diameters, clamped), its sequences' too
     ts_patch_12x5_clamped: {overrides: [scene.patch_width=12, scene.patch_depth=5, scene.boundary=clamped, impact.sequence.patch_width=12, impact.sequence.patch_depth=5]}
     ts_finest: {grain_spacings: 8, process_dx: 2.5e-6, process_dx_3d: 5.0e-6, cfl: 0.25}
@@ -83,4 +84,4 @@ two_scale:
     speed: 300.0           # m/s
     seeds: [1, 2, 3, 4, 5]   # the standard error of the mean needs more than the library's 3
     default: ts_standard
-    choices: {patch: ts_patch_12x5_clamped, resolution: ts_grain_8, solid: ts_total_lagrangian}
+    choices: {patch: ts_patch_12x5_clamped, resolution: ts_grain_8, solid: ts_updated, gradient: ts_linear_gradient}

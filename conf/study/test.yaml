@@ -18,9 +18,9 @@ two_scale:
   variants:
     ts_test: {}
     ts_fine: {process_dx: 5.0e-6, cfl: 0.25}
-    ts_total_lagrangian: {solid: total_lagrangian}
+    ts_updated: {solid: updated}   # updated-Lagrangian solids
   error_budget:            # at a library speed, so that seed 1 shares the library's runs
     speed: 360.0           # m/s
     seeds: [1, 2]
     default: ts_test
-    choices: {solid: ts_total_lagrangian}
+    choices: {solid: ts_updated}

@@ -14,7 +14,7 @@ from omegaconf import OmegaConf
 
 from awjpipe.checks import ConfigError, known_keys, number, numbers
 from awjpipe.config.compose import compose_config, sweep_params
-from awjpipe.sph.choices import SOLID_FORMULATIONS
+from awjpipe.sph.choices import SOLID_FORMULATIONS, TL_GRADIENTS
 
 CASES = ("A", "B", "C", "pit3d")
 DESCRIPTIVE = ("name", "reductions", "dx_3d", "duration_3d")
@@ -32,6 +32,8 @@ IMPACT_KEYS = {"angles", "speeds", "seeds", "reference_speed", "sizes", "size_an
 # numerics keys newer than the first hashed runs, at the value that computes what a run
 # computed before the key existed: left out of a run's physics, so its id stays
 NEUTRAL_NUMERICS = {"av_switch": "none", "updated_materials": [], "tl_gradient": "linear"}
+# read by total-Lagrangian solids only: left out of a run whose solids are updated
+TOTAL_LAGRANGIAN_NUMERICS = ("tl_gradient",)
 STUDY_KEYS = {"name", "angles", "base", "reference", "default", "verification", "variants",
               "two_scale"}
 
@@ -47,8 +49,10 @@ def physics(cfg):
     else:
         fidelity = {k: v for k, v in cfg["fidelity"].items()
                     if k not in DESCRIPTIVE + TWO_SCALE_FIDELITY}
+    updated = cfg["sph"]["solid"] == "updated"
     sph = {k: v for k, v in cfg["sph"].items()
-           if k not in NEUTRAL_NUMERICS or v != NEUTRAL_NUMERICS[k]}
+           if (k not in NEUTRAL_NUMERICS or v != NEUTRAL_NUMERICS[k])
+           and not (updated and k in TOTAL_LAGRANGIAN_NUMERICS)}
     return {"sph": sph, "scene": cfg["scene"], "fidelity": fidelity}
 
 
@@ -228,8 +232,10 @@ def study_plan(path):
     return {"study": study, "runs": runs, "points": points, "verification": checks}
 
 
-TWO_SCALE_VARIANT_KEYS = {"grain_spacings", "process_dx", "process_dx_3d", "cfl", "solid",
-                          "overrides"}
+# a variant's choices of the solids' formulation: its key, as sph.<key>, and the allowed
+VARIANT_SPH_CHOICES = {"solid": SOLID_FORMULATIONS, "tl_gradient": TL_GRADIENTS}
+TWO_SCALE_VARIANT_KEYS = {"grain_spacings", "process_dx", "process_dx_3d", "cfl",
+                          *VARIANT_SPH_CHOICES, "overrides"}
 LIBRARY_OVERRIDE_PREFIXES = ("scene.", "impact.")
 BUDGET_KEYS = {"speed", "seeds", "default", "choices"}
 
@@ -245,8 +251,8 @@ def two_scale_study_plan(path, fidelity):
     default}, "variants": {name: {"overrides": Hydra overrides, "cfl": ..., "points":
     impact plan points}}, "runs": {run_id: impact run config}}. Each variant is the
     whole two-scale chain on case B: an impact library at its grain resolution and solid
-    formulation (`solid`: sph.solid), the calibration and the evolution on its cells and
-    step."""
+    formulation (`solid`, `tl_gradient`: those sph keys), the calibration and the
+    evolution on its cells and step."""
     study = OmegaConf.to_container(OmegaConf.load(path), resolve=True).get("two_scale") or {}
     known_keys(study, {"reference", "default", "variants", "error_budget"}, "study.two_scale")
     variants = study.get("variants") or {}
@@ -260,11 +266,13 @@ def two_scale_study_plan(path, fidelity):
         known_keys(v or {}, TWO_SCALE_VARIANT_KEYS, f"study.two_scale.variants.{name}")
         overrides = tuple(f"fidelity.{k}={v[k]}" for k in ("grain_spacings", "process_dx",
                                                             "process_dx_3d") if k in (v or {}))
-        if "solid" in (v or {}):
-            if v["solid"] not in SOLID_FORMULATIONS:
-                raise ConfigError(f"study.two_scale.variants.{name}.solid: allowed one of "
-                                  f"{list(SOLID_FORMULATIONS)}, got {v['solid']!r}")
-            overrides += (f"sph.solid={v['solid']}",)
+        for key, allowed in VARIANT_SPH_CHOICES.items():
+            if key not in (v or {}):
+                continue
+            if v[key] not in allowed:
+                raise ConfigError(f"study.two_scale.variants.{name}.{key}: allowed one of "
+                                  f"{list(allowed)}, got {v[key]!r}")
+            overrides += (f"sph.{key}={v[key]}",)
         overrides += _library_overrides(v or {}, f"study.two_scale.variants.{name}.overrides")
         library = impact_plan(fidelity, overrides)
         runs.update(library["runs"])

@@ -277,13 +277,13 @@ def test_speed_vs_error_study_table_and_figure(study):
     assert by_variant.loc["dx_20um", bar] == by_variant.loc["test", bar] < 0.03
     assert by_variant.loc["cfl_0.15", bar] != by_variant.loc["test", bar]
     assert summary[bar].iloc[0] == by_variant.loc["test", bar]
-    # the two-scale chain per variant, one of them on total-Lagrangian impacts
+    # the two-scale chain per variant, one of them on updated-Lagrangian impacts
     two = pd.read_csv(study / "two_scale_table.csv")
-    assert set(two["variant"]) == {"ts_test", "ts_fine", "ts_total_lagrangian"}
+    assert set(two["variant"]) == {"ts_test", "ts_fine", "ts_updated"}
     solid = two.groupby("variant")["solid"].first()
-    assert solid["ts_total_lagrangian"] == "total_lagrangian" and solid["ts_test"] == "updated"
+    assert solid["ts_updated"] == "updated" and solid["ts_test"] == "total_lagrangian"
     depth = two.groupby("variant")["max_depth"].mean()
-    assert depth["ts_total_lagrangian"] > 0 and depth["ts_total_lagrangian"] != depth["ts_test"]
+    assert depth["ts_updated"] > 0 and depth["ts_updated"] != depth["ts_test"]
     for ax, angle in zip(_shown(study / "two_scale_speed_vs_error.png"),
                          sorted(two["angle_deg"].unique())):
         g = two[(two["angle_deg"] == angle) & ~two["is_reference"]]
@@ -321,9 +321,9 @@ def test_default_study_dry_run_lists_every_variant(tmp_path):
     # 27 variants x 2 angles; both figures of the report
     assert jobs["study_run"] == 54 and jobs["study_point"] == 54 and jobs["study_table"] == 1
     assert jobs["study_figure"] == jobs["study_convergence_figure"] == 1
-    # the error budget: one table, and the central draw of its four choices' libraries
+    # the error budget: one table, and the central draw of its five choices' libraries
     assert jobs["study_error_budget"] == jobs["study_error_budget_verdicts"] == 1
-    assert jobs["study_verdicts"] == 4
+    assert jobs["study_verdicts"] == 5
 
 
 def replace_once(text, old, new):

@@ -125,3 +125,24 @@ def test_a_variant_overrides_only_its_library_scene_and_settings(tmp_path):
                      "  variants: {ts_a: {}}\n  budget: {}\n")
     with pytest.raises(ConfigError, match=r"study\.two_scale\.budget: unknown key"):
         two_scale_study_plan(study, "test")
+
+
+def test_a_variants_solid_formulation_and_reference_gradient_reach_its_library(tmp_path):
+    study = tmp_path / "study.yaml"
+    head = "base: [fidelity=test]\ntwo_scale:\n  reference: ts_a\n  default: ts_a\n  variants:\n"
+    study.write_text(head + "    ts_a: {}\n    ts_l: {tl_gradient: linear}\n"
+                     "    ts_u: {solid: updated}\n")
+    plan = two_scale_study_plan(study, "test")
+    assert plan["variants"]["ts_l"]["overrides"] == ["sph.tl_gradient=linear"]
+    assert plan["variants"]["ts_u"]["overrides"] == ["sph.solid=updated"]
+    runs = {v: {p["run_id"] for p in plan["variants"][v]["points"]}
+            for v in ("ts_a", "ts_l", "ts_u")}
+    assert not runs["ts_a"] & runs["ts_l"] and not runs["ts_a"] & runs["ts_u"]
+    # the runs' physics: linear is the gradient's neutral value, left out of it
+    assert {plan["runs"][r]["sph"]["tl_gradient"] for r in runs["ts_a"]} == {"quadratic"}
+    assert not any("tl_gradient" in plan["runs"][r]["sph"] for r in runs["ts_l"])
+    assert {plan["runs"][r]["sph"]["solid"] for r in runs["ts_u"]} == {"updated"}
+    study.write_text(head + "    ts_a: {tl_gradient: cubic}\n")
+    with pytest.raises(ConfigError, match=r"study\.two_scale\.variants\.ts_a\.tl_gradient: "
+                                          r"allowed one of \['linear', 'quadratic'\], got 'cubic'"):
+        two_scale_study_plan(study, "test")

@@ -21,3 +21,15 @@ def test_the_updated_materials_key_keeps_the_ids_of_runs_before_it(compose):
     grain_updated = compose(base + ["sph.updated_materials=[abrasive]"])
     assert physics(grain_updated)["sph"]["updated_materials"] == ["abrasive"]
     assert run_id(grain_updated) != run_id(compose(base))
+
+
+def test_the_reference_gradient_names_a_run_only_where_the_solids_are_total_lagrangian(compose):
+    base = ["scene=impact", "fidelity=test"]
+    updated = [compose(base + ["sph.solid=updated", f"sph.tl_gradient={g}"])
+               for g in ("linear", "quadratic")]
+    assert run_id(updated[0]) == run_id(updated[1])
+    assert "tl_gradient" not in physics(updated[1])["sph"]
+    total = [compose(base + ["sph.solid=total_lagrangian", f"sph.tl_gradient={g}"])
+             for g in ("linear", "quadratic")]
+    assert run_id(total[0]) != run_id(total[1])
+    assert physics(total[1])["sph"]["tl_gradient"] == "quadratic"

@@ -6,7 +6,8 @@ import pytest
 
 from awjpipe.cli import run_scene
 
-FRICTIONLESS = "sph=corrected_frictionless"   # the impact patch's numerics
+FRICTIONLESS = "sph=corrected_frictionless"   # the AWJ scene's numerics
+IMPACT = "sph=total_lagrangian_frictionless"   # the impact patch's
 
 
 def _reflection(compose, tmp_path, overrides):
@@ -17,6 +18,7 @@ def _reflection(compose, tmp_path, overrides):
 @pytest.mark.slow
 @pytest.mark.parametrize("numerics", [
     "sph=default",
+    IMPACT,
     pytest.param(FRICTIONLESS, marks=pytest.mark.xfail(strict=True, reason=(
         "measured: R between -0.041 (at the gauge) and -0.057 (the attenuation-corrected "
         "bound) for a 20-layer pulse, -0.031 / -0.037 for 40 layers: the face is softer "
@@ -37,7 +39,7 @@ def test_an_absorbing_end_reflects_under_5_percent(compose, tmp_path, material, 
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("numerics", ["sph=default", FRICTIONLESS])
+@pytest.mark.parametrize("numerics", ["sph=default", IMPACT, FRICTIONLESS])
 def test_a_clamped_end_reflects_the_pulse_whole(compose, tmp_path, numerics):
     r, result = _reflection(compose, tmp_path, [numerics, "scene.end=clamped"])
     assert abs(r["measured"] - 1.0) < 0.1

@@ -15,6 +15,8 @@ FRICTIONLESS = ["sph=corrected_frictionless"]
 # total-Lagrangian solids (docs/model.md, "Total-Lagrangian solids")
 TOTAL_LAGRANGIAN = ["sph=total_lagrangian"]
 QUADRATIC = [*TOTAL_LAGRANGIAN, "sph.tl_gradient=quadratic"]
+# the impact library's: the AWJ scene's numerics, total-Lagrangian (docs/decisions/0030)
+IMPACT_NUMERICS = ["sph=total_lagrangian_frictionless"]
 
 
 def _run(compose, tmp_path, overrides):
@@ -75,10 +77,11 @@ def test_oscillating_plate_period_total_lagrangian(compose, tmp_path):
 
 
 @pytest.mark.slow
-def test_oscillating_plate_period_total_lagrangian_quadratic(compose, tmp_path):
-    """The quadratic reference gradient sees the bending strain to the plate's faces:
-    within 5 % at 8 layers (+4.0 %; +1.9 % at 16, docs/verification.md)."""
-    m = _run(compose, tmp_path, ["scene=oscillating_plate", *QUADRATIC])["period"]
+def test_oscillating_plate_period_impact_numerics(compose, tmp_path):
+    """The impact library's numerics: the quadratic reference gradient sees the bending
+    strain to the plate's faces, within 5 % at 8 layers (+4.0 %; +1.9 % at 16,
+    docs/verification.md)."""
+    m = _run(compose, tmp_path, ["scene=oscillating_plate", *IMPACT_NUMERICS])["period"]
     assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
 
 
