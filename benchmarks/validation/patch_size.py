@@ -7,6 +7,8 @@ previous patch of the list.
     python -m benchmarks.validation.patch_size [--angles 30 60 90] [--seeds 1 2 3 4 5]
         [--patches 12x5 24x10 48x20] [--boundaries clamped absorbing] [--spacings 4]
         [--solid updated | total_lagrangian]
+
+Without --solid the solids are the impact scene's (total-Lagrangian, quadratic gradient).
 """
 
 import argparse
@@ -25,16 +27,18 @@ from awjpipe.sph.choices import SOLID_FORMULATIONS
 CRITERION = "rubble"
 
 
-def one_impact(angle, boundary, width, depth, seed, spacings, fidelity, solid="updated"):
+def one_impact(angle, boundary, width, depth, seed, spacings, fidelity, solid=None):
     cfg = compose_config(["scene=impact", f"fidelity={fidelity}", f"scene.angle={angle}",
                           f"scene.boundary={boundary}", f"scene.patch_width={width}",
                           f"scene.patch_depth={depth}", f"scene.seed={seed}",
-                          f"fidelity.grain_spacings={spacings}", f"sph.solid={solid}"])
+                          f"fidelity.grain_spacings={spacings}",
+                          *([f"sph.solid={solid}"] if solid else [])])
     with tempfile.TemporaryDirectory() as tmp:
         run_scene(cfg, Path(tmp))
         run = json.loads((Path(tmp) / "run.json").read_text())
     return {"angle_deg": angle, "boundary": boundary, "patch_width_d": width,
-            "patch_depth_d": depth, "seed": seed, "grain_spacings": spacings, "solid": solid,
+            "patch_depth_d": depth, "seed": seed, "grain_spacings": spacings,
+            "solid": cfg["sph"]["solid"], "tl_gradient": cfg["sph"]["tl_gradient"],
             "ratio": run["removal_ratio"][CRITERION],
             "restitution_normal": run["restitution"]["normal"],
             "particles": run["particles"], "wall_time_s": run["wall_time_s"]}
@@ -82,7 +86,7 @@ def main():
     ap.add_argument("--boundaries", nargs="+", default=["clamped", "absorbing"])
     ap.add_argument("--spacings", type=int, nargs="+", default=[4])
     ap.add_argument("--fidelity", default="standard")
-    ap.add_argument("--solid", default="updated", choices=SOLID_FORMULATIONS)
+    ap.add_argument("--solid", choices=SOLID_FORMULATIONS, help="default: the scene's")
     ap.add_argument("--out", default="results/benchmarks/patch_size")
     args = ap.parse_args()
     patches = [tuple(float(v) for v in p.split("x")) for p in args.patches]
