@@ -1,8 +1,8 @@
 """The package's own files: the listing that the compose cache digests with the config
 tree (config/cache.py), the digest of the code that a checkpoint was written by
-(io/checkpoint.py; comments do not count), and the files a module runs, read from its imports (the code a
-Snakemake rule depends on). Free of the other packages and of numba, so that any of
-them, and the Snakefile, can use it."""
+(io/checkpoint.py; comments do not count), and the files a module runs, read from its
+imports (the code a Snakemake rule depends on). Free of the other packages and of numba,
+so that any of them, and the Snakefile, can use it."""
 
 import ast
 import functools

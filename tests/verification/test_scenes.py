@@ -79,8 +79,8 @@ def test_oscillating_plate_period_total_lagrangian(compose, tmp_path):
 @pytest.mark.slow
 def test_oscillating_plate_period_impact_numerics(compose, tmp_path):
     """The impact library's numerics: the quadratic reference gradient sees the bending
-    strain to the plate's faces, within 5 % at 8 layers (+4.0 %; +1.9 % at 16,
-    docs/verification.md)."""
+    strain to the plate's faces, within 5 % at 8 layers (+3.96 %; with
+    sph=total_lagrangian and that gradient +1.9 % at 16, docs/verification.md)."""
     m = _run(compose, tmp_path, ["scene=oscillating_plate", *IMPACT_NUMERICS])["period"]
     assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
 
