@@ -101,19 +101,32 @@ def estimate(cfg, threads=1):
             "runtime_min": int(max(MIN_RUNTIME_MIN, math.ceil(2 * wall_s / 60)))}
 
 
-def stop_margin_s(limit_min):
-    """How long before a job's time limit a run checkpoints and stops [s]: 5 min, or a
-    quarter of a short limit (the Snakemake in the job takes seconds to end after it)."""
-    return min(300.0, 15.0 * limit_min)
+def stop_margin_s(limit_min, given="auto"):
+    """How long before a job's time limit of `limit_min` minutes a run checkpoints and
+    stops [s]: `given` (job_stop_margin_s), or for "auto" 5 min, or a quarter of a short
+    limit (the Snakemake in the job takes seconds to end after the run). A site whose
+    checkpoints take long to write raises it; it must leave the job time to step."""
+    if given == "auto":
+        return min(300.0, 15.0 * limit_min)
+    most = 60.0 * limit_min - JOB_START_S
+    try:
+        margin = float(given)
+    except (TypeError, ValueError):
+        margin = math.nan
+    if not 0 < margin < most:
+        raise ConfigError(f"job_stop_margin_s: allowed auto or (0, {most:g}) s under "
+                          f"job_runtime_min={limit_min:g}, got {given!r}")
+    return margin
 
 
-def jobs_under_limit(est, limit_min):
+def jobs_under_limit(est, limit_min, margin_s="auto"):
     """SLURM jobs a run takes where a job may last `limit_min` minutes: each steps for
-    the limit less its start-up (JOB_START_S) and its stop margin, and together they
-    cover twice the estimated wall time, as a run's own time limit does."""
+    the limit less its start-up (JOB_START_S) and its stop margin (stop_margin_s of
+    `margin_s`), and together they cover twice the estimated wall time, as a run's own
+    time limit does."""
     if limit_min < 1:
         raise ConfigError(f"job_runtime_min: allowed 0 or at least 1 min, got {limit_min}")
-    stepping_min = limit_min - (JOB_START_S + stop_margin_s(limit_min)) / 60
+    stepping_min = limit_min - (JOB_START_S + stop_margin_s(limit_min, margin_s)) / 60
     return max(1, math.ceil(2 * est["wall_h"] * 60 / stepping_min))
 
 

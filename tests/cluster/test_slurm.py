@@ -120,11 +120,16 @@ def slurm_run(tmp_path_factory, pipeline):
     cfg = cfg[cfg.index("--config"):]   # in the repository, as a user runs it
     cfg = [c if not c.startswith("out=") else f"out={out}" for c in cfg]
     since = datetime.now().strftime("%Y-%m-%dT%H:%M:%S")
-    first = subprocess.Popen([sys.executable, "-m", "snakemake", "all", *PROFILE, *BY_SQUEUE, *cfg],
-                             cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                             text=True)
-    cancelled, run = cancel_first_simulation(first)
-    log, _ = first.communicate(timeout=1200)
+    # its log to a file: a pipe left unread while the test waits for a job to cancel
+    # fills, and Snakemake then stops at its next line
+    first_log = out.parent / "first_run.log"
+    with open(first_log, "w") as log_file:
+        first = subprocess.Popen([sys.executable, "-m", "snakemake", "all", *PROFILE,
+                                  *BY_SQUEUE, *cfg], cwd=REPO, stdout=log_file,
+                                 stderr=subprocess.STDOUT)
+        cancelled, run = cancel_first_simulation(first)
+        first.wait(timeout=1200)
+    log = first_log.read_text()
     before = files(out)
     plan_after = planned_jobs(snakemake("all", "-n", *PROFILE, *cfg))
     snakemake("all", *PROFILE, *cfg, timeout=1200)
@@ -198,10 +203,10 @@ def test_a_hydra_sweep_runs_as_slurm_jobs_through_submitit(tmp_path):
     assert len(job_ids) == 2 and all(jobs[j][0] == "COMPLETED" for j in job_ids), (job_ids, jobs)
 
 
-# a test-fidelity run under jobs of 1 min, each of which steps for about 40 s: its
-# steps alone take about 65 s on a znver5 and twice that on the slower hosts (at 1.2e-5 s
-# the znver5 finished it in one job); past 2.9e-5 s the run is stopped by the pair guard
-LONG_RUN = ["awj_overrides=fidelity.duration=2.4e-5"]
+# a test-fidelity run under jobs of 1 min that stop 35 s before their end, so that each
+# steps for about 20 s: its steps alone took about 70 s on a 2-core EPYC host (4 jobs)
+# and under 40 s on a znver5, where it fitted in one job that stopped 15 s before its end
+LONG_RUN = ["awj_overrides=fidelity.duration=1.2e-5", "job_stop_margin_s=35"]
 
 
 def test_a_run_longer_than_its_job_finishes_in_continuations(tmp_path):
@@ -211,7 +216,7 @@ def test_a_run_longer_than_its_job_finishes_in_continuations(tmp_path):
     from awjpipe.config.compose import compose_config
     run_scene(compose_config(["case=B", "fidelity=test", "fidelity.duration=1e-8"]),
               tmp_path / "warm")
-    overrides = [o.split("=", 1)[1] for o in LONG_RUN]
+    overrides = [LONG_RUN[0].split("=", 1)[1]]
     run = next(r for r, point in plan("test", [1], overrides)["cases"]["B"]
                if point["angle_deg"] == 90.0)
     since = datetime.now().strftime("%Y-%m-%dT%H:%M:%S")

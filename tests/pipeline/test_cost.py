@@ -68,3 +68,12 @@ def test_jobs_under_a_limit_cover_twice_the_estimate_in_their_stepping_time():
     assert jobs_under_limit({"wall_h": 1e-4}, 60) == 1
     with pytest.raises(ConfigError, match="job_runtime_min: allowed 0 or at least 1 min"):
         jobs_under_limit(est, 0.5)
+
+
+def test_a_stop_margin_given_sets_the_jobs_stepping_time_and_must_leave_it_some():
+    assert stop_margin_s(1, "auto") == 15.0 and stop_margin_s(1, 35) == 35.0
+    # 60 s less 20 s of start-up and 35 s of margin: 5 s of stepping per job
+    assert jobs_under_limit({"wall_h": 60 / 3600}, 1, 35) == math.ceil(2 * 60 / 5) == 24
+    for bad in (0, 40, -1, "soon"):
+        with pytest.raises(ConfigError, match=r"job_stop_margin_s: allowed auto or \(0, 40\) s"):
+            stop_margin_s(1, bad)

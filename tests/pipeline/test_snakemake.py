@@ -445,9 +445,14 @@ def test_a_misspelt_or_out_of_range_config_is_refused():
                              ("fidelity=bogus", "'bogus' is not one of"),
                              ("seeds=1,x", "does not match"),
                              ("benchmarks=fast", "'fast' is not one of"),
-                             ("verification=rings,taylor", "verification: allowed 'all'")):
+                             ("verification=rings,taylor", "verification: allowed 'all'"),
+                             ("job_stop_margin_s=soon", "is not valid under any of the given"),
+                             ("job_runtime_min=1 job_stop_margin_s=40",
+                              "job_stop_margin_s: allowed auto or (0, 40) s under "
+                              "job_runtime_min=1, got 40")):
         proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "all", "--config",
-                               setting], cwd=REPO, capture_output=True, text=True, timeout=120)
+                               *setting.split()], cwd=REPO, capture_output=True, text=True,
+                              timeout=120)
         assert proc.returncode != 0 and message in proc.stdout + proc.stderr, setting
 
 

@@ -46,7 +46,8 @@ FIGURES = [f"{OUT}/figures/{name}.png" for name in FIGURE_NAMES]
 # checkpoints STOP_MARGIN_S before it, exits with status 75, and Snakemake's retries
 # continue it in the next job (docs/cluster.md, "Runs longer than a job")
 JOB_RUNTIME_MIN = int(config["job_runtime_min"])
-STOP_MARGIN_S = stop_margin_s(JOB_RUNTIME_MIN)
+STOP_MARGIN = config["job_stop_margin_s"]
+STOP_MARGIN_S = stop_margin_s(JOB_RUNTIME_MIN, STOP_MARGIN) if JOB_RUNTIME_MIN else None
 
 
 def run_resources(config_of):
@@ -68,7 +69,7 @@ def continuations(runs):
     under JOB_RUNTIME_MIN, and one to spare; none without a limit."""
     if not JOB_RUNTIME_MIN:
         return 0
-    return max(jobs_under_limit(estimate(cfg, threads_for(cfg)), JOB_RUNTIME_MIN)
+    return max(jobs_under_limit(estimate(cfg, threads_for(cfg)), JOB_RUNTIME_MIN, STOP_MARGIN)
                for cfg in runs.values())
 
 

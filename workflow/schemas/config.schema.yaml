@@ -27,6 +27,11 @@ properties:
     type: integer
     minimum: 0
     description: a cluster's time limit per job in minutes (0 for none)
+  job_stop_margin_s:
+    oneOf:
+      - {type: number, exclusiveMinimum: 0}
+      - {const: auto}
+    description: how long before a job's time limit an SPH run checkpoints and stops, in s (auto for 5 min, or a quarter of a limit under 20 min)
   study:
     type: string
     pattern: "\\.yaml$"
@@ -34,4 +39,4 @@ properties:
     type: string
     enum: [full, quick]
     description: the sizes of `snakemake benchmarks` (quick skips PySPH)
-required: [fidelity, seeds, verification, out, awj_overrides, job_runtime_min, study, benchmarks]
+required: [fidelity, seeds, verification, out, awj_overrides, job_runtime_min, job_stop_margin_s, study, benchmarks]
