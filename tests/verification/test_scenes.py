@@ -77,12 +77,18 @@ def test_oscillating_plate_period_total_lagrangian(compose, tmp_path):
 
 
 @pytest.mark.slow
-def test_oscillating_plate_period_impact_numerics(compose, tmp_path):
+def test_oscillating_plate_period_converges_with_impact_numerics(compose, tmp_path):
     """The impact library's numerics: the quadratic reference gradient sees the bending
-    strain to the plate's faces, within 5 % at 8 layers (+3.96 %; with
-    sph=total_lagrangian and that gradient +1.9 % at 16, docs/verification.md)."""
-    m = _run(compose, tmp_path, ["scene=oscillating_plate", *IMPACT_NUMERICS])["period"]
-    assert abs(m["measured"] - m["target"]) <= 0.05 * m["target"]
+    strain to the plate's faces, within 5 % at 8 layers and 2 % at 16, the error falling
+    as the layers double (+3.96 and +1.88 %, docs/verification.md)."""
+    error = {}
+    for layers in (8, 16):
+        (tmp_path / str(layers)).mkdir()
+        m = _run(compose, tmp_path / str(layers), ["scene=oscillating_plate",
+                                                   *IMPACT_NUMERICS, f"scene.layers={layers}"])
+        error[layers] = (m["period"]["measured"] - m["period"]["target"]) / m["period"]["target"]
+    assert abs(error[8]) <= 0.05 and abs(error[16]) <= 0.02, error
+    assert abs(error[16]) < abs(error[8]), error
 
 
 @pytest.mark.slow
