@@ -4,7 +4,7 @@ and describes every key; a key without a description makes the check fail."""
 from pathlib import Path
 
 from awjpipe.config.reference import (allowed_for, checked_ranges, keys_of, reference,
-                                      sph_allowed, undescribed)
+                                      schema_allowed, sph_allowed, undescribed)
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -114,6 +114,14 @@ def test_where_scenes_check_a_key_apart_each_option_states_its_own():
     assert allowed_for("scene", "awj", "angle", ranges) == "(0, 90]"
     assert allowed_for("process/path", "raster", "speed_m_s", ranges) == "(0, inf)"
     assert allowed_for("material", "zro2", "eos.kind", ranges) == "gruneisen | linear | polynomial"
+
+
+def test_the_snakemake_config_states_what_its_schema_allows():
+    assert schema_allowed({"type": "integer", "minimum": 0}) == "≥ 0"
+    assert schema_allowed({"type": "string", "minimum": 0, "pattern": "^a$"}) == "matches `^a$`"
+    assert schema_allowed({"oneOf": [{"type": "number", "exclusiveMinimum": 0},
+                                      {"const": "auto"}]}) == "> 0 or auto"
+    assert schema_allowed({"enum": ["full", "quick"]}) == "full | quick"
 
 
 def test_every_key_of_the_configuration_is_described():

@@ -399,16 +399,30 @@ def _table(header_row, rows):
     return "\n".join(lines + ["| " + " | ".join(_cell(c) for c in r) + " |" for r in rows])
 
 
+def schema_allowed(prop):
+    """What a JSON-schema property of the Snakemake config allows, in words."""
+    if "oneOf" in prop:
+        return " or ".join(schema_allowed(p) for p in prop["oneOf"])
+    if "enum" in prop:
+        return " | ".join(map(str, prop["enum"]))
+    if "const" in prop:
+        return str(prop["const"])
+    if "pattern" in prop:
+        return f"matches `{prop['pattern']}`"
+    if "minimum" in prop:
+        return f"≥ {prop['minimum']}"
+    if "exclusiveMinimum" in prop:
+        return f"> {prop['exclusiveMinimum']}"
+    return ""
+
+
 def snakemake_section(root):
     """The Snakemake config's keys: default, allowed values from its schema, meaning."""
     cfg = root / "workflow" / "config.yaml"
     schema = yaml.safe_load((root / "workflow" / "schemas" / "config.schema.yaml").read_text())
     rows = []
     for k in keys_of(cfg.read_text()):
-        prop = schema["properties"].get(k.name, {})
-        allowed = (" | ".join(map(str, prop["enum"])) if "enum" in prop
-                   else f"≥ {prop['minimum']}" if "minimum" in prop and "pattern" not in prop
-                   else f"matches `{prop['pattern']}`" if "pattern" in prop else "")
+        allowed = schema_allowed(schema["properties"].get(k.name, {}))
         if k.name == "verification":
             allowed = "all, or a comma-separated list of " + ", ".join(
                 scene_registry.names("verification"))
