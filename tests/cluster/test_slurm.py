@@ -206,7 +206,8 @@ def test_a_hydra_sweep_runs_as_slurm_jobs_through_submitit(tmp_path):
 # a test-fidelity run under jobs of 1 min that stop 35 s before their end, so that each
 # steps for about 20 s: its steps alone took about 70 s on a 2-core EPYC host (4 jobs)
 # and under 40 s on a znver5, where it fitted in one job that stopped 15 s before its end
-LONG_RUN = ["awj_overrides=fidelity.duration=1.2e-5", "job_stop_margin_s=35"]
+LONG_AWJ = "fidelity.duration=1.2e-5"
+LONG_RUN = [f"awj_overrides={LONG_AWJ}", "job_stop_margin_s=35"]
 
 
 def test_a_run_longer_than_its_job_finishes_in_continuations(tmp_path):
@@ -216,8 +217,7 @@ def test_a_run_longer_than_its_job_finishes_in_continuations(tmp_path):
     from awjpipe.config.compose import compose_config
     run_scene(compose_config(["case=B", "fidelity=test", "fidelity.duration=1e-8"]),
               tmp_path / "warm")
-    overrides = [LONG_RUN[0].split("=", 1)[1]]
-    run = next(r for r, point in plan("test", [1], overrides)["cases"]["B"]
+    run = next(r for r, point in plan("test", [1], [LONG_AWJ])["cases"]["B"]
                if point["angle_deg"] == 90.0)
     since = datetime.now().strftime("%Y-%m-%dT%H:%M:%S")
     outs = {where: tmp_path / where for where in ("slurm", "local")}
