@@ -6,8 +6,9 @@ defaults:
   - /material@materials.water: water
   - /material@materials.abrasive: abrasive
   - /material@materials.zro2: zro2
-  # the numerics that pass the slip and spall scenes (docs/model.md, "Water sliding over the coating")
-  - override /sph@_global_.sph: corrected_frictionless
+  # the numerics that pass the slip, spall and plate scenes: total-Lagrangian solids
+  # (docs/decisions/0031-total-lagrangian-awj-coating.md)
+  - override /sph@_global_.sph: total_lagrangian_frictionless
   - _self_
 name: awj
 angle: 90.0                # deg, between jet axis and top surface (90 = normal)

@@ -4,7 +4,8 @@
 defaults:
   - /material@materials.water: water
   - /material@materials.zro2: zro2
-  # the AWJ scene's numerics, so the water slides over the coating as it does there
+  # the AWJ scene's water-solid numerics, so the water slides over the coating as it
+  # does there; the elastic coating stays updated-Lagrangian (docs/decisions/0031)
   - override /sph@_global_.sph: corrected_frictionless
   - _self_
 name: flow

@@ -1,6 +1,6 @@
-# The impact library's numerics (conf/scene/impact.yaml): the AWJ scene's
-# (corrected_frictionless), with the solids total-Lagrangian under the quadratic reference
-# gradient, the formulation that passes the oscillating plate (docs/decisions/0030).
+# The numerics of the AWJ scene and the impact library (conf/scene/awj.yaml, impact.yaml):
+# corrected_frictionless with the solids total-Lagrangian under the quadratic reference
+# gradient, the formulation that passes the oscillating plate (docs/decisions/0030, 0031).
 defaults:
   - corrected_frictionless
   - _self_

@@ -31,10 +31,12 @@ variants:                  # name: {ladder, overrides[, baseline]}: one change e
   3d_20um: {ladder: dimension, baseline: dx_20um, overrides: [fidelity.dx=20.0e-6, fidelity.dim=3]}
   # kernel, numerics and time step (at 10 um)
   wendland_c2: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.kernel=wendland_c2]}
-  # ... no kernel correction, pair viscosity: the plain numerics (fail the slip scene)
+  # ... the plain numerics: updated-Lagrangian, no kernel correction, pair viscosity (fail the slip scene)
   uncorrected: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=default]}
-  # ... corrected, with the pair (frictional) water-solid viscosity
-  pair_viscosity: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph=corrected]}
+  # ... with the pair (frictional) water-solid viscosity
+  pair_viscosity: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.interface_viscosity=pair]}
+  # ... with an updated-Lagrangian coating (the AWJ default before decision 0031)
+  updated_solid: {ladder: kernel, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.solid=updated]}
   cfl_0.15: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.15]}
   cfl_0.6: {ladder: cfl, baseline: dx_10um, overrides: [fidelity.dx=10.0e-6, sph.cfl=0.6]}
   # block trimming (at 10 um)

@@ -73,7 +73,8 @@ def test_study_plan_shares_verification_runs_between_spacings():
     # the AWJ scene's numerics reach the bar (its own default is the plain one)
     assert plan["verification"][by_variant["cfl_0.15"]]["overrides"] == [
         "scene=elastic_bar", "sph.cfl=0.15", "sph.gradient_correction=true",
-        "sph.hourglass=1.0", "sph.interface_viscosity=normal"]
+        "sph.hourglass=1.0", "sph.interface_viscosity=normal", "sph.solid=total_lagrangian",
+        "sph.tl_gradient=quadratic"]
 
 
 def test_verification_columns():

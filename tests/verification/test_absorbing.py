@@ -6,8 +6,8 @@ import pytest
 
 from awjpipe.cli import run_scene
 
-FRICTIONLESS = "sph=corrected_frictionless"   # the AWJ scene's numerics
-IMPACT = "sph=total_lagrangian_frictionless"   # the impact patch's
+FRICTIONLESS = "sph=corrected_frictionless"   # the former AWJ numerics, the flow scene's
+IMPACT = "sph=total_lagrangian_frictionless"   # the impact patch's and the AWJ scene's
 
 
 def _reflection(compose, tmp_path, overrides):

@@ -29,12 +29,18 @@ from awjpipe.cli import run_scene
 from awjpipe.config.compose import compose_config
 
 REFERENCE = Path(__file__).with_name("awj_bitwise.json")
-# every term of the pair loop: the AWJ default (corrected, frictionless; 10 % elastic
-# grains, so grains strike and damage the coating), the plain numerics, and 3D
+# every term of the step: the AWJ default (total-Lagrangian coating, frictionless; 10 %
+# elastic grains, so grains strike, damage the coating and break its bonds), the
+# updated-Lagrangian pair terms that the flow scene keeps, the plain numerics, and 3D
+UPDATED = ["sph=corrected_frictionless"]
 RUNS = {
-    "2d_corrected_frictionless": ["hard=abrasive_10", "fidelity=test"],
+    "2d_total_lagrangian_frictionless": ["hard=abrasive_10", "fidelity=test"],
+    "2d_corrected_frictionless": ["hard=abrasive_10", "fidelity=test", *UPDATED],
     "2d_default": ["case=B", "fidelity=test", "scene.angle=60", "sph=default"],
-    "3d_corrected_frictionless": ["case=pit3d", "fidelity=test", "fidelity.duration_3d=5.0e-8"],
+    "3d_total_lagrangian_frictionless": ["case=pit3d", "fidelity=test",
+                                         "fidelity.duration_3d=5.0e-8"],
+    "3d_corrected_frictionless": ["case=pit3d", "fidelity=test", "fidelity.duration_3d=5.0e-8",
+                                  *UPDATED],
 }
 
 

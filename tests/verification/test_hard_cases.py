@@ -1,7 +1,8 @@
 """Stability on hard cases (conf/hard/*.yaml) at the test fidelity, with the AWJ scene's
-default model (corrected frictionless numerics, elastic one-particle grains: the model that
-passes the slip and spall scenes) and with the plain one (uncorrected numerics with the pair
-viscosity, pressure-only grains), and an unstable run caught by the guards.
+default model (a total-Lagrangian coating under frictionless water, elastic one-particle
+grains: the model that passes the slip, spall and plate scenes) and with the plain one
+(updated-Lagrangian, uncorrected numerics with the pair viscosity, pressure-only grains),
+and an unstable run caught by the guards.
 
 Each hard case must finish with no NaN/Inf, its time step above the floor, no jet
 particle inside the coating, mass booked to 1e-12, the energy closure within the

@@ -15,8 +15,9 @@ FRICTIONLESS = ["sph=corrected_frictionless"]
 # total-Lagrangian solids (docs/model.md, "Total-Lagrangian solids")
 TOTAL_LAGRANGIAN = ["sph=total_lagrangian"]
 QUADRATIC = [*TOTAL_LAGRANGIAN, "sph.tl_gradient=quadratic"]
-# the impact library's: the AWJ scene's numerics, total-Lagrangian (docs/decisions/0030)
-IMPACT_NUMERICS = ["sph=total_lagrangian_frictionless"]
+# the AWJ and impact scenes': total-Lagrangian solids, frictionless water-solid viscosity
+# (docs/decisions/0030, 0031)
+AWJ_NUMERICS = ["sph=total_lagrangian_frictionless"]
 
 
 def _run(compose, tmp_path, overrides):
@@ -77,15 +78,17 @@ def test_oscillating_plate_period_total_lagrangian(compose, tmp_path):
 
 
 @pytest.mark.slow
-def test_oscillating_plate_period_converges_with_impact_numerics(compose, tmp_path):
-    """The impact library's numerics: the quadratic reference gradient sees the bending
-    strain to the plate's faces, within 5 % at 8 layers and 2 % at 16, the error falling
-    as the layers double (+3.96 and +1.88 %, docs/verification.md)."""
+def test_oscillating_plate_period_converges_with_awj_numerics(compose, tmp_path):
+    """The AWJ and impact runs' numerics: the quadratic reference gradient sees the
+    bending strain to the plate's faces, within 5 % at 8 layers and 2 % at 16, the error
+    falling as the layers double (+3.96 and +1.88 %, docs/verification.md)."""
+    plate = compose(["scene=oscillating_plate", *AWJ_NUMERICS])["sph"]
+    assert compose(["case=B"])["sph"] == plate == compose(["scene=impact"])["sph"]
     error = {}
     for layers in (8, 16):
         (tmp_path / str(layers)).mkdir()
         m = _run(compose, tmp_path / str(layers), ["scene=oscillating_plate",
-                                                   *IMPACT_NUMERICS, f"scene.layers={layers}"])
+                                                   *AWJ_NUMERICS, f"scene.layers={layers}"])
         error[layers] = (m["period"]["measured"] - m["period"]["target"]) / m["period"]["target"]
     assert abs(error[8]) <= 0.05 and abs(error[16]) <= 0.02, error
     assert abs(error[16]) < abs(error[8]), error
@@ -116,10 +119,13 @@ def _slip_passes(compose, tmp_path, numerics):
     return m["peak_block_stress"]["passed"] and m["damaged_particles"]["passed"]
 
 
-def test_slip_leaves_the_block_unloaded(compose, tmp_path):
+@pytest.mark.parametrize("numerics", [AWJ_NUMERICS, FRICTIONLESS],
+                         ids=["total_lagrangian_frictionless", "corrected_frictionless"])
+def test_slip_leaves_the_block_unloaded(compose, tmp_path, numerics):
     """Inviscid water sliding at 300 m/s over JH-2 ZrO2: no damage, and the block's
-    stress under a tenth of the dynamic pressure (0.086 q measured)."""
-    assert _slip_passes(compose, tmp_path, FRICTIONLESS)
+    stress under a tenth of the dynamic pressure (0.083 q measured with the AWJ scene's
+    numerics, 0.086 q with the flow scene's updated-Lagrangian coating)."""
+    assert _slip_passes(compose, tmp_path, numerics)
 
 
 @pytest.mark.xfail(strict=True, reason=(

@@ -11,8 +11,10 @@ U^2 / 2 = 45 MPa at 300 m/s) strains it by about 2e-4, a tenth of a nanometre ov
 spacing. It is not rigid (kinematic) because a kinematic particle carries no
 pressure here, and the jet pushed its water into such a bed (at 60 deg the run
 stopped on the pair-distance guard with water half a spacing inside it). The
-water-solid numerics are the AWJ runs' (`sph=corrected_frictionless`), so the water
-slides over the coating as it does there.
+water-solid numerics are the AWJ runs' (corrected gradients, the frictionless
+interface viscosity: `sph=corrected_frictionless`), so the water slides over the
+coating as it does there; at that strain the coating's formulation does not reach the
+flow, so it stays updated-Lagrangian (docs/decisions/0031).
 
 The spacing and the simulated duration are the fidelity's (`flow_dx`,
 `flow_duration`). From `average_from` x the duration on, every `sample_every` steps,
