@@ -204,9 +204,8 @@ def test_a_hydra_sweep_runs_as_slurm_jobs_through_submitit(tmp_path):
 
 
 # a test-fidelity run under jobs of 1 min that stop 35 s before their end, so that each
-# steps for about 20 s: its steps alone took about 70 s on a 2-core EPYC host (4 jobs)
-# and under 40 s on a znver5, where it fitted in one job that stopped 15 s before its end
-LONG_AWJ = "fidelity.duration=1.2e-5"
+# steps for about 20 s: 7e-6 s took 3 jobs on a 2-core EPYC host (docs/cluster.md)
+LONG_AWJ = "fidelity.duration=7.0e-6"
 LONG_RUN = [f"awj_overrides={LONG_AWJ}", "job_stop_margin_s=35"]
 
 

@@ -318,8 +318,8 @@ def test_error_budget_of_the_removal_law_and_its_verdicts(pipeline, study):
 @pytest.mark.slow
 def test_default_study_dry_run_lists_every_variant(tmp_path):
     jobs = planned_jobs(snakemake("speed_vs_error", "-n", "--config", f"out={tmp_path}"))
-    # 27 variants x 2 angles; both figures of the report
-    assert jobs["study_run"] == 54 and jobs["study_point"] == 54 and jobs["study_table"] == 1
+    # 28 variants x 2 angles; both figures of the report
+    assert jobs["study_run"] == 56 and jobs["study_point"] == 56 and jobs["study_table"] == 1
     assert jobs["study_figure"] == jobs["study_convergence_figure"] == 1
     # the error budget: one table, and the central draw of its five choices' libraries
     assert jobs["study_error_budget"] == jobs["study_error_budget_verdicts"] == 1
