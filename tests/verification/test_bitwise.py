@@ -33,14 +33,14 @@ REFERENCE = Path(__file__).with_name("awj_bitwise.json")
 # elastic grains, so grains strike, damage the coating and break its bonds), the
 # updated-Lagrangian pair terms that the flow scene keeps, the plain numerics, and 3D
 UPDATED = ["sph=corrected_frictionless"]
+GRAINS_2D = ["hard=abrasive_10", "fidelity=test"]
+PIT_3D = ["case=pit3d", "fidelity=test", "fidelity.duration_3d=5.0e-8"]
 RUNS = {
-    "2d_total_lagrangian_frictionless": ["hard=abrasive_10", "fidelity=test"],
-    "2d_corrected_frictionless": ["hard=abrasive_10", "fidelity=test", *UPDATED],
+    "2d_total_lagrangian_frictionless": GRAINS_2D,
+    "2d_corrected_frictionless": [*GRAINS_2D, *UPDATED],
     "2d_default": ["case=B", "fidelity=test", "scene.angle=60", "sph=default"],
-    "3d_total_lagrangian_frictionless": ["case=pit3d", "fidelity=test",
-                                         "fidelity.duration_3d=5.0e-8"],
-    "3d_corrected_frictionless": ["case=pit3d", "fidelity=test", "fidelity.duration_3d=5.0e-8",
-                                  *UPDATED],
+    "3d_total_lagrangian_frictionless": PIT_3D,
+    "3d_corrected_frictionless": [*PIT_3D, *UPDATED],
 }
 
 
